@@ -1,0 +1,18 @@
+//! # aspl-soccer
+//!
+//! A robot-soccer simulator for the multi-robot learning method of "Multi Robots Cooperative
+//! Based on Action Selection Level": every robot computes a local potential field, maps it to
+//! one of eight Action Selection Priority Levels (ASPL) by the rule ε, and Q-learns the
+//! direction and force of its action inside that level's 5 × 5 subspace.
+//!
+//! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
+//! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
+//! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
+
+pub mod bench;
+pub mod logic;
+pub mod run;
+pub mod sim;
+
+pub use logic::config::{SimConfig, TeamKind};
+pub use sim::{SimPlugin, SimSystems, headless_app};

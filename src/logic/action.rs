@@ -1,0 +1,270 @@
+//! Turning a level and its parameters (d, f) into motor commands: the kick model and the
+//! reference direction of each level (SPEC sections 1 and 3).
+//!
+//! The robot is driven holonomically: a force `FP(f)·F_max` along `rot(DP(d)) · r̂`, where `r̂`
+//! is the level's reference direction, and the body turns to face where it drives. A kicking
+//! level (1, 2, 8) aims its kick along `rot(DP(d)) · r̂` with speed `FP(f)·kick_speed_max`; while
+//! the ball is not kickable, the robot first drives to the spot behind the ball on that line.
+//! The ball is kickable when its centre is within `kick_margin_m` of the robot's front face and
+//! inside the front cone, as in the RoboCup server.
+
+use bevy::math::Vec2;
+use serde::{Deserialize, Serialize};
+
+use super::aspl::{DP, FP, Level, action_parts};
+use super::pitch::{BALL_RADIUS_M, ROBOT_HALF_M};
+
+/// Physical parameters of the robots and their kicks.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RobotParams {
+    /// F_max: the largest drive force (N). With the damping below, top speed is
+    /// `F_max / (mass · linear_damping)` = 1.5 m/s at the defaults.
+    pub force_max_n: f32,
+    /// Linear damping of the robots (1/s): floor friction and motor drag.
+    pub linear_damping: f32,
+    /// Ball speed of a full-force kick (m/s).
+    pub kick_speed_max_mps: f32,
+    /// How far in front of its face the robot reaches the ball (m).
+    pub kick_margin_m: f32,
+    /// Half-angle of the front cone in which the ball is kickable (degrees).
+    pub kick_cone_deg: f32,
+    /// Largest turn rate of the body (rad/s).
+    pub turn_rate_max: f32,
+    /// Linear damping of the ball (1/s): its rolling friction.
+    pub ball_damping: f32,
+}
+
+impl Default for RobotParams {
+    fn default() -> Self {
+        RobotParams {
+            force_max_n: 3.0,
+            linear_damping: 4.0,
+            kick_speed_max_mps: 3.0,
+            kick_margin_m: 0.03,
+            kick_cone_deg: 60.0,
+            turn_rate_max: 12.0,
+            ball_damping: 0.6,
+        }
+    }
+}
+
+/// What the action needs to know about the world, in world coordinates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ActionInput {
+    /// The robot's position.
+    pub me: Vec2,
+    /// The robot's heading (radians).
+    pub heading: f32,
+    /// The ball.
+    pub ball: Vec2,
+    /// Centre of the opponent goal.
+    pub goal: Vec2,
+    /// Centre of the own goal.
+    pub own_goal: Vec2,
+    /// Home position in the formation.
+    pub home: Vec2,
+    /// The summed repulsion vector of the visible opponents (escape direction).
+    pub escape: Vec2,
+    /// Where the chosen pass receiver stands, if any.
+    pub receiver: Option<Vec2>,
+}
+
+/// The motor command of one physics step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Command {
+    /// Drive force on the robot (N).
+    pub drive: Vec2,
+    /// New ball velocity if the robot kicks this step (m/s).
+    pub kick: Option<Vec2>,
+}
+
+fn unit_or(v: Vec2, fallback: Vec2) -> Vec2 {
+    v.try_normalize().unwrap_or(fallback)
+}
+
+/// The heading as a unit vector.
+pub fn heading_vec(heading: f32) -> Vec2 {
+    Vec2::from_angle(heading)
+}
+
+/// Whether the ball is within reach of the robot's front (the kick model).
+pub fn kickable(inp: &ActionInput, p: &RobotParams) -> bool {
+    let to_ball = inp.ball - inp.me;
+    let dist = to_ball.length();
+    if dist > ROBOT_HALF_M + BALL_RADIUS_M + p.kick_margin_m {
+        return false;
+    }
+    if dist < 1e-6 {
+        return true;
+    }
+    let cos = heading_vec(inp.heading).dot(to_ball / dist);
+    cos >= p.kick_cone_deg.to_radians().cos()
+}
+
+/// The reference direction of a level (SPEC section 3), before the DP offset.
+pub fn reference_direction(level: Level, inp: &ActionInput) -> Vec2 {
+    let forward = unit_or(inp.goal - inp.own_goal, Vec2::X);
+    match level {
+        Level::KickToGoal => unit_or(inp.goal - inp.ball, forward),
+        Level::KickAway => unit_or(inp.ball - inp.own_goal, forward),
+        Level::Dribble => unit_or(inp.goal - inp.ball, forward),
+        Level::DashToBall => unit_or(inp.ball - inp.me, forward),
+        Level::AvoidOpponent => unit_or(inp.escape, unit_or(inp.home - inp.me, -forward)),
+        Level::DashToGoal => unit_or(inp.goal - inp.me, forward),
+        Level::Search => unit_or(inp.home - inp.me, forward),
+        Level::Pass => match inp.receiver {
+            Some(r) => unit_or(r - inp.ball, forward),
+            // No receiver in sight: a pass becomes a kick towards the goal.
+            None => unit_or(inp.goal - inp.ball, forward),
+        },
+    }
+}
+
+/// Force towards the spot just behind the ball on the line `dir`, detouring round the ball
+/// when the robot is on its far side. Slows down near the ball so it does not knock it away.
+fn approach(inp: &ActionInput, dir: Vec2, force: f32) -> Vec2 {
+    let contact = ROBOT_HALF_M + BALL_RADIUS_M;
+    let behind = inp.ball - dir * (contact + 0.005);
+    let rel = inp.me - inp.ball;
+    let mut target = behind;
+    if rel.dot(dir) > -contact * 0.5 {
+        // On the wrong side: go round, on the side the robot already is.
+        let side = if dir.perp_dot(rel) >= 0.0 { 1.0 } else { -1.0 };
+        target = inp.ball - dir * (contact + 0.06) + dir.perp() * side * (contact + 0.04);
+    }
+    let to = target - inp.me;
+    let slow = (to.length() / 0.15).clamp(0.35, 1.0);
+    unit_or(to, dir) * force * slow
+}
+
+/// The command of one physics step for `level` with subspace action `action` (0..25).
+/// `may_kick` is false once the robot has kicked in the current decision cycle.
+pub fn plan(
+    level: Level,
+    action: usize,
+    inp: &ActionInput,
+    p: &RobotParams,
+    may_kick: bool,
+) -> Command {
+    let (d, f) = action_parts(action);
+    let dir = Vec2::from_angle(DP[d]).rotate(reference_direction(level, inp));
+    let strength = FP[f];
+    let f_max = p.force_max_n;
+    match level {
+        Level::KickToGoal | Level::KickAway | Level::Pass => {
+            if kickable(inp, p) && dir.dot(inp.ball - inp.me) > 0.0 {
+                let kick = (may_kick && strength > 0.0).then(|| dir * strength * p.kick_speed_max_mps);
+                Command {
+                    drive: Vec2::ZERO,
+                    kick,
+                }
+            } else {
+                Command {
+                    drive: approach(inp, dir, f_max),
+                    kick: None,
+                }
+            }
+        }
+        Level::Dribble => {
+            let to_ball = inp.ball - inp.me;
+            // Behind the ball and roughly in line: push; otherwise get behind it first.
+            let aligned = to_ball.dot(dir) > 0.0
+                && to_ball.perp_dot(dir).abs() < ROBOT_HALF_M
+                && to_ball.length() < ROBOT_HALF_M + BALL_RADIUS_M + 0.05;
+            let drive = if aligned {
+                dir * strength * f_max
+            } else {
+                approach(inp, dir, strength * f_max)
+            };
+            Command { drive, kick: None }
+        }
+        Level::Search => {
+            // Arrive at home instead of circling it.
+            let slow = ((inp.home - inp.me).length() / 0.15).min(1.0);
+            Command {
+                drive: dir * strength * f_max * slow,
+                kick: None,
+            }
+        }
+        Level::DashToBall | Level::AvoidOpponent | Level::DashToGoal => Command {
+            drive: dir * strength * f_max,
+            kick: None,
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::logic::aspl::{NEUTRAL_ACTION, action_index};
+
+    fn input() -> ActionInput {
+        ActionInput {
+            me: Vec2::new(0.0, 0.0),
+            heading: 0.0,
+            ball: Vec2::new(0.065, 0.0),
+            goal: Vec2::new(1.1, 0.0),
+            own_goal: Vec2::new(-1.1, 0.0),
+            home: Vec2::new(-0.5, 0.0),
+            ..ActionInput::default()
+        }
+    }
+
+    #[test]
+    fn kick_when_the_ball_is_at_the_front() {
+        let p = RobotParams::default();
+        let c = plan(Level::KickToGoal, action_index(2, 4), &input(), &p, true);
+        let k = c.kick.expect("kickable ball in front");
+        assert!((k.length() - p.kick_speed_max_mps).abs() < 1e-5);
+        assert!(k.x > 0.99 * p.kick_speed_max_mps);
+        // Only once per decision cycle.
+        assert!(plan(Level::KickToGoal, action_index(2, 4), &input(), &p, false).kick.is_none());
+    }
+
+    #[test]
+    fn ball_behind_the_robot_is_not_kickable() {
+        let p = RobotParams::default();
+        let mut inp = input();
+        inp.heading = std::f32::consts::PI;
+        assert!(!kickable(&inp, &p));
+        let c = plan(Level::KickToGoal, NEUTRAL_ACTION, &inp, &p, true);
+        assert!(c.kick.is_none());
+        assert!(c.drive.length() > 0.0, "drives to the ball first");
+    }
+
+    #[test]
+    fn offsets_rotate_the_reference_direction() {
+        let p = RobotParams::default();
+        let mut inp = input();
+        inp.ball = Vec2::new(0.5, 0.5);
+        let straight = plan(Level::DashToBall, action_index(2, 4), &inp, &p, true).drive;
+        let left = plan(Level::DashToBall, action_index(4, 4), &inp, &p, true).drive;
+        assert!((straight.length() - p.force_max_n).abs() < 1e-5);
+        assert!((straight.angle_to(left) - std::f32::consts::FRAC_PI_2).abs() < 1e-5);
+        let none = plan(Level::DashToBall, action_index(2, 0), &inp, &p, true).drive;
+        assert_eq!(none, Vec2::ZERO);
+    }
+
+    #[test]
+    fn avoid_follows_the_escape_vector() {
+        let p = RobotParams::default();
+        let mut inp = input();
+        inp.escape = Vec2::new(0.0, -3.0);
+        let c = plan(Level::AvoidOpponent, action_index(2, 4), &inp, &p, true);
+        assert!(c.drive.y < -0.99 * p.force_max_n);
+    }
+
+    #[test]
+    fn pass_aims_at_the_receiver() {
+        let p = RobotParams::default();
+        let mut inp = input();
+        inp.receiver = Some(Vec2::new(0.065, 0.8));
+        // Receiver is to the left of the ball; with the ball in front the kick is sideways,
+        // which is outside the front half-plane, so the robot repositions instead.
+        assert!(plan(Level::Pass, NEUTRAL_ACTION, &inp, &p, true).kick.is_none());
+        inp.receiver = Some(Vec2::new(0.8, 0.3));
+        let k = plan(Level::Pass, action_index(2, 4), &inp, &p, true).kick.unwrap();
+        assert!(k.angle_to(Vec2::new(0.8 - 0.065, 0.3)).abs() < 1e-4);
+    }
+}

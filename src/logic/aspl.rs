@@ -1,0 +1,425 @@
+//! The eight Action Selection Priority Levels and the rule ε that picks one (SPEC sections 3
+//! and 4; paper section 2.1, equation 1):
+//!
+//! ```text
+//! ASPL(t) = ε(RP_Q(t), RP_T(t), AR_B(t), AR_G(t))                      (1)
+//! ```
+//!
+//! The paper leaves ε open ("determined according to the environment"). The project's ε is
+//! data: an ordered list of [`Rule`]s, each a conjunction of [`Condition`]s over the
+//! potentials; the first rule whose conditions all hold gives the level. Every threshold the
+//! conditions use lives in [`Thresholds`], so the panel and the config can tune them.
+//!
+//! Each level owns a 5 × 5 subspace of actions: a direction offset `DP(d)` added to the
+//! level's reference direction and a force `FP(f)` (SPEC section 3):
+//!
+//! ```text
+//! DP = {−π/2, −π/4, 0, π/4, π/2}      FP = {0, F_max/4, F_max/2, 3F_max/4, F_max}
+//! ```
+//!
+//! (The extracted paper lists DP out of order; the set is read sorted.)
+
+use std::f32::consts::FRAC_PI_4;
+
+use serde::{Deserialize, Serialize};
+
+use super::field::{LocalView, PotentialWeights, Potentials, ball_attraction, opponent_repulsion};
+use super::pitch::{Pitch, Team};
+
+/// Number of levels.
+pub const LEVELS: usize = 8;
+/// Number of direction offsets in DP.
+pub const DIRECTIONS: usize = 5;
+/// Number of forces in FP.
+pub const FORCES: usize = 5;
+/// Actions in one level's subspace: |DP| × |FP| = 25.
+pub const SUBSPACE: usize = DIRECTIONS * FORCES;
+/// The whole action space of the pure-Q baseline: 8 × 25 = 200.
+pub const ALL_ACTIONS: usize = LEVELS * SUBSPACE;
+/// The neutral parameters of a level (offset 0, force 3 F_max / 4), used by an ASPL robot in a
+/// state its table has never seen (SPEC section 6).
+pub const NEUTRAL_ACTION: usize = action_index(2, 3);
+
+/// The direction offsets DP, radians.
+pub const DP: [f32; DIRECTIONS] = [-2.0 * FRAC_PI_4, -FRAC_PI_4, 0.0, FRAC_PI_4, 2.0 * FRAC_PI_4];
+/// The forces FP as fractions of F_max (or of the maximum kick speed for kicking levels).
+pub const FP: [f32; FORCES] = [0.0, 0.25, 0.5, 0.75, 1.0];
+
+/// Index of the action (d, f) inside a level's subspace: `d · 5 + f`.
+pub const fn action_index(d: usize, f: usize) -> usize {
+    d * FORCES + f
+}
+
+/// Splits a subspace index back into (d, f).
+pub const fn action_parts(a: usize) -> (usize, usize) {
+    (a / FORCES, a % FORCES)
+}
+
+/// The eight levels of Table 1, in the project's reading of the damaged table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Level {
+    /// 1: kick the ball towards the opponent goal.
+    KickToGoal,
+    /// 2: kick the ball away from the own goal (clearance).
+    KickAway,
+    /// 3: push the ball towards the opponent goal with the body.
+    Dribble,
+    /// 4: run to the ball.
+    DashToBall,
+    /// 5: escape along the summed repulsion of the opponents.
+    AvoidOpponent,
+    /// 6: run towards the opponent goal (a support run).
+    DashToGoal,
+    /// 7: search ball and goal: take the home position in the formation.
+    Search,
+    /// 8: pass the ball to a teammate.
+    Pass,
+}
+
+impl Level {
+    /// All levels in number order.
+    pub const ALL: [Level; LEVELS] = [
+        Level::KickToGoal,
+        Level::KickAway,
+        Level::Dribble,
+        Level::DashToBall,
+        Level::AvoidOpponent,
+        Level::DashToGoal,
+        Level::Search,
+        Level::Pass,
+    ];
+
+    /// Zero-based index (level number − 1).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The level with a zero-based index.
+    pub fn from_index(i: usize) -> Level {
+        Level::ALL[i % LEVELS]
+    }
+
+    /// The paper's level number, 1 to 8.
+    pub fn number(self) -> u8 {
+        self as u8 + 1
+    }
+
+    /// The paper's name of the level.
+    pub fn name(self) -> &'static str {
+        match self {
+            Level::KickToGoal => "Kick-Ball-to-Goal",
+            Level::KickAway => "Kick-Away",
+            Level::Dribble => "Dribble-Ball",
+            Level::DashToBall => "Dash-to-Ball",
+            Level::AvoidOpponent => "Avoid-Opponent",
+            Level::DashToGoal => "Dash-to-Goal",
+            Level::Search => "Search-Ball/Goal",
+            Level::Pass => "Pass-Ball-to-Teammate",
+        }
+    }
+
+    /// Whether the level's action is a kick (its force is a kick speed).
+    pub fn is_kick(self) -> bool {
+        matches!(self, Level::KickToGoal | Level::KickAway | Level::Pass)
+    }
+}
+
+/// The tunable thresholds of the rule ε. Potentials are the weighted values of
+/// [`super::field::potentials`], so a threshold reads as a distance: AR_B ≥ 2/d means "within
+/// d of the ball" at weight 1.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Thresholds {
+    /// "Has the ball": AR_B at or above this (default 20: within 0.10 m).
+    pub possession_ar_b: f32,
+    /// "Close to the goal" (shoot): AR_G at or above this (default 3: within 0.67 m).
+    pub shoot_ar_g: f32,
+    /// "Opponents press": RP_Q at or above this (default 3.5: one opponent within 0.29 m).
+    pub press_rp_q: f32,
+    /// "An opponent is very close" (avoid): RP_Q at or above this (default 6.5: 0.15 m).
+    pub avoid_rp_q: f32,
+    /// The own defensive zone: the ball within this fraction of the pitch length from the
+    /// own goal line (default 0.33).
+    pub defensive_zone: f32,
+    /// A teammate is "less pressed" when its RP_Q is lower than the robot's by this margin.
+    pub pass_margin: f32,
+}
+
+impl Default for Thresholds {
+    fn default() -> Self {
+        Thresholds {
+            possession_ar_b: 20.0,
+            shoot_ar_g: 3.0,
+            press_rp_q: 3.5,
+            avoid_rp_q: 6.5,
+            defensive_zone: 0.33,
+            pass_margin: 1.0,
+        }
+    }
+}
+
+/// One condition of a rule, evaluated against a [`RuleContext`] and the [`Thresholds`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Condition {
+    /// AR_B ≥ possession threshold.
+    HasBall,
+    /// AR_B < possession threshold.
+    NoBall,
+    /// AR_G ≥ shoot threshold.
+    NearGoal,
+    /// RP_Q ≥ press threshold.
+    Pressed,
+    /// RP_Q < press threshold.
+    NotPressed,
+    /// The ball is in the own defensive zone.
+    BallInDefensiveZone,
+    /// The ball is in the attacking half.
+    BallInAttackingHalf,
+    /// A visible teammate's RP_Q is below the robot's by at least the pass margin.
+    TeammateLessPressed,
+    /// The robot has the highest AR_B among itself and the teammates it sees (ties go to the
+    /// lower shirt number): it is the one that should go for the ball.
+    NearestToBall,
+    /// RP_Q ≥ avoid threshold.
+    OpponentVeryClose,
+}
+
+/// One rule of ε: if every condition holds, the robot takes `level`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rule {
+    /// All must hold (an empty list always holds).
+    pub when: Vec<Condition>,
+    /// The level chosen.
+    pub level: Level,
+}
+
+/// The rule ε: thresholds and the ordered rule list. If no rule matches, the level is
+/// [`Level::Search`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RuleConfig {
+    /// Thresholds used by the conditions.
+    pub thresholds: Thresholds,
+    /// Ordered rules; the first match wins.
+    pub rules: Vec<Rule>,
+}
+
+impl Default for RuleConfig {
+    /// SPEC section 4, with one addition: a robot that has the ball but matched none of the
+    /// ball rules (pressed, no free teammate, outside its defensive zone) keeps dribbling
+    /// rather than walking away from the ball to its home position.
+    fn default() -> Self {
+        use Condition::*;
+        let rule = |when: &[Condition], level| Rule {
+            when: when.to_vec(),
+            level,
+        };
+        RuleConfig {
+            thresholds: Thresholds::default(),
+            rules: vec![
+                rule(&[HasBall, NearGoal], Level::KickToGoal),
+                rule(&[HasBall, BallInDefensiveZone, Pressed], Level::KickAway),
+                rule(&[HasBall, NotPressed], Level::Dribble),
+                rule(&[HasBall, Pressed, TeammateLessPressed], Level::Pass),
+                rule(&[HasBall], Level::Dribble),
+                rule(&[NoBall, NearestToBall], Level::DashToBall),
+                rule(&[NoBall, OpponentVeryClose], Level::AvoidOpponent),
+                rule(&[NoBall, BallInAttackingHalf], Level::DashToGoal),
+                rule(&[], Level::Search),
+            ],
+        }
+    }
+}
+
+/// Everything ε looks at, derived from one robot's view and potentials.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RuleContext {
+    /// The robot's potentials.
+    pub potentials: Potentials,
+    /// The ball's x in the robot's attack frame, −1 (own goal line) to +1.
+    pub ball_attack_x: f32,
+    /// Whether the robot has the highest AR_B among itself and its visible teammates.
+    pub nearest_to_ball: bool,
+    /// The least-pressed visible teammate: (shirt number, its RP_Q).
+    pub free_teammate: Option<(u8, f32)>,
+}
+
+/// Builds the [`RuleContext`] of a robot. Teammates' AR_B and RP_Q are computed from what
+/// this robot sees, with the same weights, so the comparison is like with like.
+pub fn rule_context(
+    view: &LocalView,
+    potentials: &Potentials,
+    pitch: &Pitch,
+    w: &PotentialWeights,
+) -> RuleContext {
+    let team = view.team.unwrap_or(Team::Blue);
+    let mut nearest = true;
+    let mut free: Option<(u8, f32)> = None;
+    for &(number, t) in &view.teammates {
+        let ar = ball_attraction(t, view.ball, w);
+        if ar > potentials.ar_b || (ar == potentials.ar_b && number < view.number) {
+            nearest = false;
+        }
+        let press = opponent_repulsion(t, &view.opponents, w);
+        // Strictly lower wins, so ties keep the lowest shirt number (teammates come sorted).
+        if free.is_none_or(|(_, p)| press < p) {
+            free = Some((number, press));
+        }
+    }
+    RuleContext {
+        potentials: *potentials,
+        ball_attack_x: pitch.attack_x(team, view.ball.x),
+        nearest_to_ball: nearest,
+        free_teammate: free,
+    }
+}
+
+impl Condition {
+    /// Whether this condition holds.
+    pub fn holds(self, c: &RuleContext, th: &Thresholds) -> bool {
+        let p = &c.potentials;
+        match self {
+            Condition::HasBall => p.ar_b >= th.possession_ar_b,
+            Condition::NoBall => p.ar_b < th.possession_ar_b,
+            Condition::NearGoal => p.ar_g >= th.shoot_ar_g,
+            Condition::Pressed => p.rp_q >= th.press_rp_q,
+            Condition::NotPressed => p.rp_q < th.press_rp_q,
+            Condition::BallInDefensiveZone => c.ball_attack_x < -1.0 + 2.0 * th.defensive_zone,
+            Condition::BallInAttackingHalf => c.ball_attack_x > 0.0,
+            Condition::TeammateLessPressed => c
+                .free_teammate
+                .is_some_and(|(_, press)| press + th.pass_margin <= p.rp_q),
+            Condition::NearestToBall => c.nearest_to_ball,
+            Condition::OpponentVeryClose => p.rp_q >= th.avoid_rp_q,
+        }
+    }
+}
+
+/// The rule ε: the level of the first rule whose conditions all hold, else Search.
+pub fn select_level(c: &RuleContext, rule: &RuleConfig) -> Level {
+    rule.rules
+        .iter()
+        .find(|r| r.when.iter().all(|cond| cond.holds(c, &rule.thresholds)))
+        .map_or(Level::Search, |r| r.level)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::logic::field::potentials;
+    use crate::logic::pitch::PitchSize;
+    use bevy::math::Vec2;
+
+    /// A Blue robot at `me` on the middle pitch, with the ball, opponents and teammates.
+    fn level_at(me: Vec2, ball: Vec2, opponents: &[Vec2], mates: &[Vec2]) -> Level {
+        let pitch = Pitch::from_size(PitchSize::Middle, 5);
+        let view = LocalView {
+            team: Some(Team::Blue),
+            number: 1,
+            me,
+            ball,
+            goal: pitch.opponent_goal(Team::Blue),
+            own_goal: pitch.own_goal(Team::Blue),
+            opponents: opponents.to_vec(),
+            teammates: mates
+                .iter()
+                .enumerate()
+                .map(|(i, t)| (i as u8 + 2, *t))
+                .collect(),
+            ..LocalView::default()
+        };
+        let w = PotentialWeights::default();
+        let p = potentials(&view, &w);
+        select_level(&rule_context(&view, &p, &pitch, &w), &RuleConfig::default())
+    }
+
+    fn v(x: f32, y: f32) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    #[test]
+    fn level_1_ball_near_the_opponent_goal() {
+        assert_eq!(level_at(v(0.6, 0.0), v(0.65, 0.0), &[], &[]), Level::KickToGoal);
+    }
+
+    #[test]
+    fn level_2_pressed_in_own_defensive_zone() {
+        let l = level_at(v(-0.8, 0.2), v(-0.75, 0.2), &[v(-0.6, 0.2)], &[]);
+        assert_eq!(l, Level::KickAway);
+    }
+
+    #[test]
+    fn level_3_free_ball_in_midfield() {
+        assert_eq!(level_at(v(0.0, 0.0), v(0.05, 0.0), &[], &[]), Level::Dribble);
+    }
+
+    #[test]
+    fn level_4_the_nearest_teammate_goes() {
+        assert_eq!(level_at(v(0.0, 0.0), v(0.3, 0.0), &[], &[v(-0.5, 0.3)]), Level::DashToBall);
+    }
+
+    #[test]
+    fn level_5_avoid_when_a_nearer_mate_goes_and_an_opponent_is_close() {
+        let l = level_at(v(-0.2, -0.4), v(0.3, 0.3), &[v(-0.1, -0.4)], &[v(0.25, 0.3)]);
+        assert_eq!(l, Level::AvoidOpponent);
+    }
+
+    #[test]
+    fn level_6_support_run_when_the_ball_is_forward() {
+        assert_eq!(level_at(v(0.0, -0.5), v(0.5, 0.3), &[], &[v(0.45, 0.3)]), Level::DashToGoal);
+    }
+
+    #[test]
+    fn level_7_home_when_the_ball_is_back() {
+        assert_eq!(level_at(v(0.0, -0.5), v(-0.5, 0.3), &[], &[v(-0.45, 0.3)]), Level::Search);
+    }
+
+    #[test]
+    fn level_8_pass_when_pressed_and_a_mate_is_free() {
+        let l = level_at(v(0.0, 0.0), v(0.05, 0.0), &[v(0.15, 0.1)], &[v(0.2, -0.6)]);
+        assert_eq!(l, Level::Pass);
+    }
+
+    #[test]
+    fn teammates_do_not_all_rush_the_ball() {
+        // Three teammates around a loose ball: exactly one dashes to it.
+        let ball = v(0.1, 0.1);
+        let robots = [v(0.0, 0.0), v(-0.3, 0.2), v(0.4, -0.3)];
+        let dashing = robots
+            .iter()
+            .enumerate()
+            .filter(|&(i, me)| {
+                let mates: Vec<Vec2> = robots
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != i)
+                    .map(|(_, t)| *t)
+                    .collect();
+                level_at(*me, ball, &[], &mates) == Level::DashToBall
+            })
+            .count();
+        assert_eq!(dashing, 1);
+    }
+
+    #[test]
+    fn empty_rule_list_falls_back_to_search() {
+        let c = RuleContext::default();
+        let rule = RuleConfig {
+            rules: vec![],
+            ..RuleConfig::default()
+        };
+        assert_eq!(select_level(&c, &rule), Level::Search);
+    }
+
+    #[test]
+    fn action_indices_round_trip() {
+        for a in 0..SUBSPACE {
+            let (d, f) = action_parts(a);
+            assert_eq!(action_index(d, f), a);
+        }
+        assert_eq!(action_parts(NEUTRAL_ACTION), (2, 3));
+        assert_eq!(DP[2], 0.0);
+        assert_eq!(FP[3], 0.75);
+    }
+}

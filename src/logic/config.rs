@@ -1,0 +1,443 @@
+//! The one configuration of a match, as a serde struct read from RON, and its validation.
+//!
+//! `aspl-soccer config` prints [`DEFAULT_CONFIG_RON`], the commented default; a test keeps it
+//! equal to [`SimConfig::default`]. Every field has a default, so a config file only needs the
+//! fields it changes; unknown fields are errors, and [`SimConfig::validate`] names any field
+//! whose value is out of range together with the range allowed.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use super::action::RobotParams;
+use super::aspl::{LEVELS, RuleConfig};
+use super::discretize::StateEncoding;
+use super::field::PotentialWeights;
+use super::pitch::{Pitch, PitchSize, Team};
+use super::qlearning::LearnConfig;
+
+/// The commented default configuration, as printed by `aspl-soccer config`.
+pub const DEFAULT_CONFIG_RON: &str = include_str!("default_config.ron");
+
+/// The largest team size allowed.
+pub const MAX_TEAM_SIZE: usize = 11;
+
+/// How a team chooses its actions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TeamKind {
+    /// Q-learning inside the ASPL subspace; robots learn one at a time (SPEC 6).
+    Aspl,
+    /// Pure Q-learning over all 200 actions with one shared table (policy sharing).
+    Q,
+    /// Every robot chases the ball and kicks at the goal.
+    Scripted,
+    /// Uniformly random level and parameters at every decision.
+    Random,
+    /// One robot driven from the keyboard (desktop app only); the others stand still.
+    Human,
+}
+
+impl TeamKind {
+    /// Every kind, for listings and error messages.
+    pub const ALL: [TeamKind; 5] = [
+        TeamKind::Aspl,
+        TeamKind::Q,
+        TeamKind::Scripted,
+        TeamKind::Random,
+        TeamKind::Human,
+    ];
+
+    /// The name used in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            TeamKind::Aspl => "aspl",
+            TeamKind::Q => "q",
+            TeamKind::Scripted => "scripted",
+            TeamKind::Random => "random",
+            TeamKind::Human => "human",
+        }
+    }
+
+    /// Whether this kind keeps a Q-table that can learn and be saved.
+    pub fn learns(self) -> bool {
+        matches!(self, TeamKind::Aspl | TeamKind::Q)
+    }
+}
+
+impl fmt::Display for TeamKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for TeamKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        TeamKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<_> = TeamKind::ALL.iter().map(|k| k.name()).collect();
+                format!("unknown team kind `{s}`: expected one of {}", names.join(", "))
+            })
+    }
+}
+
+/// One side of the match.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TeamConfig {
+    /// How the team plays.
+    pub kind: TeamKind,
+    /// Robots on the pitch, 1 to 11.
+    pub size: usize,
+}
+
+/// Rules of the referee.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RefereeConfig {
+    /// A ball no robot has touched for this long (s) is re-placed on a free-ball spot.
+    pub stuck_ball_s: f32,
+}
+
+impl Default for RefereeConfig {
+    fn default() -> Self {
+        RefereeConfig { stuck_ball_s: 10.0 }
+    }
+}
+
+/// Everything that defines a match. Same config and seed, same match, bit for bit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Seed of every random draw of the match.
+    pub seed: u64,
+    /// Pitch size (Auto picks it from the team size).
+    pub pitch: PitchSize,
+    /// The blue team (defends −x).
+    pub blue: TeamConfig,
+    /// The yellow team (defends +x).
+    pub yellow: TeamConfig,
+    /// Decision cycles per game (paper: "time period 3000").
+    pub cycles_per_game: u32,
+    /// Physics steps per decision cycle (6 at 60 Hz: a 100 ms cycle).
+    pub steps_per_cycle: u32,
+    /// Physics steps per simulated second.
+    pub physics_hz: f32,
+    /// How far a robot sees other robots (m); `None` sees the whole pitch.
+    pub view_range_m: Option<f32>,
+    /// Robot and kick physics.
+    pub robot: RobotParams,
+    /// The coefficients of the potentials.
+    pub potentials: PotentialWeights,
+    /// The rule ε mapping potentials to a level.
+    pub rule: RuleConfig,
+    /// How a robot's view becomes a discrete state.
+    pub state: StateEncoding,
+    /// Learning hyper-parameters.
+    pub learning: LearnConfig,
+    /// Referee rules.
+    pub referee: RefereeConfig,
+}
+
+impl Default for TeamConfig {
+    fn default() -> Self {
+        TeamConfig {
+            kind: TeamKind::Aspl,
+            size: 5,
+        }
+    }
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig {
+            seed: 7,
+            pitch: PitchSize::Auto,
+            blue: TeamConfig {
+                kind: TeamKind::Aspl,
+                size: 5,
+            },
+            yellow: TeamConfig {
+                kind: TeamKind::Q,
+                size: 5,
+            },
+            cycles_per_game: 3000,
+            steps_per_cycle: 6,
+            physics_hz: 60.0,
+            view_range_m: Some(1.0),
+            robot: RobotParams::default(),
+            potentials: PotentialWeights::default(),
+            rule: RuleConfig::default(),
+            state: StateEncoding::default(),
+            learning: LearnConfig::default(),
+            referee: RefereeConfig::default(),
+        }
+    }
+}
+
+/// A configuration that cannot be used.
+#[derive(Debug, Error, PartialEq)]
+pub enum ConfigError {
+    /// The text is not valid RON for a config (syntax, unknown field, wrong type).
+    #[error("invalid config: {0}")]
+    Parse(String),
+    /// A field holds a value outside its allowed range.
+    #[error("config field `{field}` = {value} is out of range: {allowed}")]
+    OutOfRange {
+        /// Dotted path of the field.
+        field: String,
+        /// The value found.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+}
+
+fn out_of_range(field: &str, value: impl fmt::Display, allowed: &str) -> ConfigError {
+    ConfigError::OutOfRange {
+        field: field.to_string(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+/// Checks `lo <= x <= hi` (with exclusive ends where asked) and finiteness.
+fn check(field: &str, x: f32, lo: f32, hi: f32, lo_open: bool, hi_open: bool) -> Result<(), ConfigError> {
+    let ok = x.is_finite()
+        && if lo_open { x > lo } else { x >= lo }
+        && if hi_open { x < hi } else { x <= hi };
+    if ok {
+        return Ok(());
+    }
+    let l = if lo_open { "(" } else { "[" };
+    let h = if hi_open { ")" } else { "]" };
+    let hi_s = if hi.is_infinite() { "inf".to_string() } else { hi.to_string() };
+    Err(out_of_range(field, x, &format!("must be in {l}{lo}, {hi_s}{h}")))
+}
+
+fn non_negative(field: &str, x: f32) -> Result<(), ConfigError> {
+    check(field, x, 0.0, f32::INFINITY, false, true)
+}
+
+fn positive(field: &str, x: f32) -> Result<(), ConfigError> {
+    check(field, x, 0.0, f32::INFINITY, true, true)
+}
+
+impl SimConfig {
+    /// Parses a RON config (missing fields take their defaults) and validates it.
+    pub fn from_ron(text: &str) -> Result<SimConfig, ConfigError> {
+        let cfg: SimConfig = ron::Options::default()
+            .from_str(text)
+            .map_err(|e| ConfigError::Parse(e.to_string()))?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// The config as pretty RON (without comments).
+    pub fn to_ron(&self) -> String {
+        ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
+            .expect("a SimConfig always serializes")
+    }
+
+    /// The team config of `team`.
+    pub fn team(&self, team: Team) -> &TeamConfig {
+        match team {
+            Team::Blue => &self.blue,
+            Team::Yellow => &self.yellow,
+        }
+    }
+
+    /// Mutable team config of `team`.
+    pub fn team_mut(&mut self, team: Team) -> &mut TeamConfig {
+        match team {
+            Team::Blue => &mut self.blue,
+            Team::Yellow => &mut self.yellow,
+        }
+    }
+
+    /// The resolved pitch.
+    pub fn pitch(&self) -> Pitch {
+        Pitch::from_size(self.pitch, self.blue.size.max(self.yellow.size))
+    }
+
+    /// Length of one physics step (s).
+    pub fn dt(&self) -> f32 {
+        1.0 / self.physics_hz
+    }
+
+    /// Decision cycles without a touch after which the ball is re-placed.
+    pub fn stuck_ball_cycles(&self) -> u32 {
+        let cycle_s = self.steps_per_cycle as f32 * self.dt();
+        (self.referee.stuck_ball_s / cycle_s).ceil().max(1.0) as u32
+    }
+
+    /// Checks every field against its allowed range; the error names the first bad field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        for team in Team::BOTH {
+            let t = self.team(team);
+            if !(1..=MAX_TEAM_SIZE).contains(&t.size) {
+                return Err(out_of_range(
+                    &format!("{}.size", team.name()),
+                    t.size,
+                    &format!("a team has 1 to {MAX_TEAM_SIZE} robots"),
+                ));
+            }
+        }
+        if let PitchSize::Custom {
+            length_m,
+            width_m,
+            goal_width_m,
+        } = self.pitch
+        {
+            check("pitch.length_m", length_m, 0.5, 20.0, false, false)?;
+            check("pitch.width_m", width_m, 0.5, 20.0, false, false)?;
+            check("pitch.goal_width_m", goal_width_m, 0.1, width_m - 0.2, false, false)?;
+        }
+        if !(1..=1_000_000).contains(&self.cycles_per_game) {
+            return Err(out_of_range("cycles_per_game", self.cycles_per_game, "must be 1 to 1000000"));
+        }
+        if !(1..=120).contains(&self.steps_per_cycle) {
+            return Err(out_of_range("steps_per_cycle", self.steps_per_cycle, "must be 1 to 120"));
+        }
+        check("physics_hz", self.physics_hz, 10.0, 1000.0, false, false)?;
+        if let Some(v) = self.view_range_m {
+            positive("view_range_m", v)?;
+        }
+        let r = &self.robot;
+        positive("robot.force_max_n", r.force_max_n)?;
+        positive("robot.linear_damping", r.linear_damping)?;
+        non_negative("robot.kick_speed_max_mps", r.kick_speed_max_mps)?;
+        check("robot.kick_speed_max_mps", r.kick_speed_max_mps, 0.0, 6.0, false, false)?;
+        non_negative("robot.kick_margin_m", r.kick_margin_m)?;
+        check("robot.kick_cone_deg", r.kick_cone_deg, 0.0, 180.0, false, false)?;
+        positive("robot.turn_rate_max", r.turn_rate_max)?;
+        non_negative("robot.ball_damping", r.ball_damping)?;
+        let w = &self.potentials;
+        non_negative("potentials.opponent", w.opponent)?;
+        non_negative("potentials.teammate", w.teammate)?;
+        non_negative("potentials.ball", w.ball)?;
+        non_negative("potentials.goal", w.goal)?;
+        positive("potentials.min_distance_m", w.min_distance_m)?;
+        let th = &self.rule.thresholds;
+        non_negative("rule.thresholds.possession_ar_b", th.possession_ar_b)?;
+        non_negative("rule.thresholds.shoot_ar_g", th.shoot_ar_g)?;
+        non_negative("rule.thresholds.press_rp_q", th.press_rp_q)?;
+        non_negative("rule.thresholds.avoid_rp_q", th.avoid_rp_q)?;
+        check("rule.thresholds.defensive_zone", th.defensive_zone, 0.0, 1.0, false, false)?;
+        non_negative("rule.thresholds.pass_margin", th.pass_margin)?;
+        let s = &self.state;
+        for (name, edges) in [
+            ("state.ball_distance_edges_m", &s.ball_distance_edges_m),
+            ("state.opponent_distance_edges_m", &s.opponent_distance_edges_m),
+        ] {
+            let ascending = edges.windows(2).all(|p| p[0] < p[1]);
+            if edges.len() > 16 || !ascending || edges.iter().any(|e| !e.is_finite() || *e <= 0.0) {
+                return Err(out_of_range(
+                    name,
+                    format!("{edges:?}"),
+                    "must be at most 16 positive distances in ascending order",
+                ));
+            }
+        }
+        for (name, n) in [
+            ("state.ball_bearing_sectors", s.ball_bearing_sectors),
+            ("state.opponent_bearing_sectors", s.opponent_bearing_sectors),
+            ("state.pitch_bands", s.pitch_bands),
+        ] {
+            if !(1..=64).contains(&n) {
+                return Err(out_of_range(name, n, "must be 1 to 64"));
+            }
+        }
+        let rows = s.states() * LEVELS;
+        if rows > 4_000_000 {
+            return Err(out_of_range(
+                "state",
+                format!("{} states", s.states()),
+                "the encoding may have at most 500000 states",
+            ));
+        }
+        let l = &self.learning;
+        check("learning.alpha", l.alpha, 0.0, 1.0, true, false)?;
+        check("learning.gamma", l.gamma, 0.0, 1.0, true, true)?;
+        check("learning.lambda", l.lambda, 0.0, 1.0, false, false)?;
+        if !(1..=100_000).contains(&l.h_max) {
+            return Err(out_of_range("learning.h_max", l.h_max, "must be 1 to 100000"));
+        }
+        check("learning.beta_start", l.beta_start, 0.0, 1.0e4, false, false)?;
+        check("learning.beta_end", l.beta_end, 0.0, 1.0e4, false, false)?;
+        if l.phase_games == 0 {
+            return Err(out_of_range("learning.phase_games", 0, "must be at least 1"));
+        }
+        positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_printed_default_is_the_default() {
+        let parsed = SimConfig::from_ron(DEFAULT_CONFIG_RON).expect("default config parses");
+        assert_eq!(parsed, SimConfig::default());
+    }
+
+    #[test]
+    fn default_validates_and_round_trips() {
+        let c = SimConfig::default();
+        c.validate().unwrap();
+        assert_eq!(SimConfig::from_ron(&c.to_ron()).unwrap(), c);
+    }
+
+    #[test]
+    fn missing_fields_take_defaults() {
+        let c = SimConfig::from_ron("(seed: 3, blue: (size: 2))").unwrap();
+        assert_eq!(c.seed, 3);
+        assert_eq!(c.blue.size, 2);
+        assert_eq!(c.blue.kind, TeamKind::Aspl);
+        assert_eq!(c.learning, LearnConfig::default());
+    }
+
+    fn err(text: &str) -> String {
+        SimConfig::from_ron(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn bad_configs_name_the_field_and_range() {
+        let e = err("(blue: (size: 0))");
+        assert!(e.contains("blue.size") && e.contains("1 to 11"), "{e}");
+        let e = err("(yellow: (size: 12))");
+        assert!(e.contains("yellow.size") && e.contains("1 to 11"), "{e}");
+        let e = err("(potentials: (ball: -1.0))");
+        assert!(e.contains("potentials.ball") && e.contains("[0, inf)"), "{e}");
+        let e = err("(learning: (gamma: 1.0))");
+        assert!(e.contains("learning.gamma") && e.contains("(0, 1)"), "{e}");
+        let e = err("(learning: (gamma: 0.0))");
+        assert!(e.contains("learning.gamma"), "{e}");
+        let e = err("(learning: (alpha: 1.5))");
+        assert!(e.contains("learning.alpha") && e.contains("(0, 1]"), "{e}");
+        let e = err("(state: (ball_distance_edges_m: [0.5, 0.2]))");
+        assert!(e.contains("state.ball_distance_edges_m"), "{e}");
+    }
+
+    #[test]
+    fn unknown_keys_and_kinds_are_named() {
+        let e = err("(sede: 3)");
+        assert!(e.contains("sede"), "{e}");
+        let e = err("(blue: (kind: goalie))");
+        assert!(e.contains("goalie"), "{e}");
+        let e = err("(learning: (gama: 0.5))");
+        assert!(e.contains("gama"), "{e}");
+        assert!("wizard".parse::<TeamKind>().unwrap_err().contains("aspl, q, scripted, random"));
+    }
+
+    #[test]
+    fn stuck_ball_is_ten_seconds_of_cycles() {
+        assert_eq!(SimConfig::default().stuck_ball_cycles(), 100);
+    }
+}

@@ -1,0 +1,262 @@
+//! A team's learned Q-tables in memory ([`TeamPolicy`]) and on disk (versioned JSON).
+//!
+//! An ASPL team has one table per robot, rows `state · 8 + level`, 25 actions each. The pure-Q
+//! team has one shared table, one row per state, 200 actions. A policy file stores only the
+//! visited rows and carries the dimensions and the state encoding it was trained with, so a
+//! file that does not fit the config is refused with a message saying what differs.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use super::aspl::{ALL_ACTIONS, LEVELS, SUBSPACE};
+use super::config::TeamKind;
+use super::discretize::StateEncoding;
+use super::qlearning::QTable;
+
+/// The `format` field of every policy file.
+pub const POLICY_FORMAT: &str = "aspl-soccer-policy";
+/// The current policy file version.
+pub const POLICY_VERSION: u32 = 1;
+
+/// The learned tables of one team.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TeamPolicy {
+    /// `Aspl` or `Q`.
+    pub kind: TeamKind,
+    /// ASPL: one per robot (index = shirt number − 1). Q: exactly one, shared.
+    pub tables: Vec<QTable>,
+    /// States of the encoding the tables were built for.
+    pub states: usize,
+    /// Games this policy has been trained for (carried across loads).
+    pub games_trained: u64,
+}
+
+impl TeamPolicy {
+    /// Fresh zero tables for a learning team of `team_size` robots, or `None` for a kind that
+    /// does not learn.
+    pub fn new(kind: TeamKind, team_size: usize, states: usize) -> Option<TeamPolicy> {
+        let tables = match kind {
+            TeamKind::Aspl => (0..team_size)
+                .map(|_| QTable::new(states * LEVELS, SUBSPACE))
+                .collect(),
+            TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],
+            _ => return None,
+        };
+        Some(TeamPolicy {
+            kind,
+            tables,
+            states,
+            games_trained: 0,
+        })
+    }
+
+    /// Rows per state: 8 for ASPL (one per level), 1 for pure Q.
+    pub fn rows_per_state(&self) -> usize {
+        if self.kind == TeamKind::Aspl { LEVELS } else { 1 }
+    }
+
+    /// Distinct states visited, summed over the team's tables.
+    pub fn states_visited(&self) -> usize {
+        let rps = self.rows_per_state();
+        self.tables.iter().map(|t| t.states_visited(rps)).sum()
+    }
+
+    /// The table robot `number` (1-based) reads and writes.
+    pub fn table_for(&self, number: u8) -> usize {
+        if self.kind == TeamKind::Aspl {
+            number as usize - 1
+        } else {
+            0
+        }
+    }
+
+    /// Serializes to the JSON policy format.
+    pub fn to_json(&self, encoding: &StateEncoding) -> String {
+        let file = PolicyFile {
+            format: POLICY_FORMAT.to_string(),
+            version: POLICY_VERSION,
+            kind: self.kind,
+            team_size: if self.kind == TeamKind::Aspl { self.tables.len() } else { 0 },
+            states: self.states,
+            rows_per_state: self.rows_per_state(),
+            actions: self.tables.first().map_or(0, QTable::width),
+            games_trained: self.games_trained,
+            encoding: encoding.clone(),
+            tables: self
+                .tables
+                .iter()
+                .map(|t| t.visited_rows().map(|(r, v)| (r as u32, v.to_vec())).collect())
+                .collect(),
+        };
+        serde_json::to_string(&file).expect("a policy always serializes")
+    }
+
+    /// Parses a policy file and checks it against what the config expects: the team kind,
+    /// its size (ASPL only: one table per robot) and the state encoding.
+    pub fn from_json(
+        text: &str,
+        kind: TeamKind,
+        team_size: usize,
+        encoding: &StateEncoding,
+    ) -> Result<TeamPolicy, PolicyError> {
+        let probe: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| PolicyError::NotJson(e.to_string()))?;
+        if probe.get("format").and_then(|f| f.as_str()) != Some(POLICY_FORMAT) {
+            return Err(PolicyError::Foreign);
+        }
+        let version = probe.get("version").and_then(|v| v.as_u64()).unwrap_or(0);
+        if version != u64::from(POLICY_VERSION) {
+            return Err(PolicyError::Version(version));
+        }
+        let file: PolicyFile =
+            serde_json::from_value(probe).map_err(|e| PolicyError::Malformed(e.to_string()))?;
+        let mismatch = |what: &str, file: String, config: String| PolicyError::Mismatch {
+            what: what.to_string(),
+            file,
+            config,
+        };
+        if file.kind != kind {
+            return Err(mismatch("team kind", file.kind.to_string(), kind.to_string()));
+        }
+        if kind == TeamKind::Aspl && file.team_size != team_size {
+            return Err(mismatch("team size", file.team_size.to_string(), team_size.to_string()));
+        }
+        if file.encoding != *encoding {
+            return Err(mismatch(
+                "state encoding",
+                format!("{:?}", file.encoding),
+                format!("{encoding:?}"),
+            ));
+        }
+        let mut policy = TeamPolicy::new(kind, team_size, encoding.states())
+            .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
+        let expected = (policy.rows_per_state(), policy.tables[0].width(), policy.tables.len());
+        if file.states != policy.states {
+            return Err(mismatch("states", file.states.to_string(), policy.states.to_string()));
+        }
+        if (file.rows_per_state, file.actions, file.tables.len()) != expected {
+            return Err(mismatch(
+                "table dimensions (rows per state, actions, tables)",
+                format!("({}, {}, {})", file.rows_per_state, file.actions, file.tables.len()),
+                format!("{expected:?}"),
+            ));
+        }
+        for (ti, (table, rows)) in policy.tables.iter_mut().zip(&file.tables).enumerate() {
+            for (r, values) in rows {
+                let r = *r as usize;
+                if r >= table.rows() || values.len() != table.width() {
+                    return Err(PolicyError::Malformed(format!(
+                        "table {ti}: row {r} with {} values does not fit {} rows of {}",
+                        values.len(),
+                        table.rows(),
+                        table.width()
+                    )));
+                }
+                if values.iter().any(|v| !v.is_finite()) {
+                    return Err(PolicyError::Malformed(format!("table {ti}: row {r} is not finite")));
+                }
+                table.set_row(r, values);
+            }
+        }
+        policy.games_trained = file.games_trained;
+        Ok(policy)
+    }
+}
+
+/// The on-disk layout.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PolicyFile {
+    format: String,
+    version: u32,
+    kind: TeamKind,
+    team_size: usize,
+    states: usize,
+    rows_per_state: usize,
+    actions: usize,
+    games_trained: u64,
+    encoding: StateEncoding,
+    /// Per table, the visited rows as `[row, [q...]]`, ascending.
+    tables: Vec<Vec<(u32, Vec<f32>)>>,
+}
+
+/// Why a policy file was refused.
+#[derive(Debug, Error, PartialEq)]
+pub enum PolicyError {
+    /// Not parseable JSON: usually a truncated file.
+    #[error("policy file is truncated or not JSON ({0})")]
+    NotJson(String),
+    /// JSON, but not written by aspl-soccer.
+    #[error("not an aspl-soccer policy file (no \"format\": \"{POLICY_FORMAT}\")")]
+    Foreign,
+    /// A policy of another version.
+    #[error("policy file version {0} is not supported (this build reads version {POLICY_VERSION})")]
+    Version(u64),
+    /// The right format, but broken inside.
+    #[error("policy file is malformed: {0}")]
+    Malformed(String),
+    /// Trained with other dimensions than the config asks for.
+    #[error("policy does not match the config: {what} is {file} in the file but {config} in the config")]
+    Mismatch {
+        /// What differs.
+        what: String,
+        /// The file's value.
+        file: String,
+        /// The config's value.
+        config: String,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn trained(kind: TeamKind, size: usize) -> TeamPolicy {
+        let enc = StateEncoding::default();
+        let mut p = TeamPolicy::new(kind, size, enc.states()).unwrap();
+        p.tables[0].update(17, 3, 0.625, 1.0);
+        p.tables.last_mut().unwrap().update(2, 1, -0.1, 1.0);
+        p.games_trained = 40;
+        p
+    }
+
+    #[test]
+    fn round_trip_aspl_and_q() {
+        let enc = StateEncoding::default();
+        for (kind, size) in [(TeamKind::Aspl, 3), (TeamKind::Q, 5)] {
+            let p = trained(kind, size);
+            let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc).unwrap();
+            assert_eq!(back, p);
+        }
+    }
+
+    #[test]
+    fn refuses_truncated_foreign_and_mismatched() {
+        let enc = StateEncoding::default();
+        let json = trained(TeamKind::Aspl, 3).to_json(&enc);
+        let cut = &json[..json.len() / 2];
+        assert!(matches!(
+            TeamPolicy::from_json(cut, TeamKind::Aspl, 3, &enc),
+            Err(PolicyError::NotJson(_))
+        ));
+        assert_eq!(
+            TeamPolicy::from_json("{\"hello\": 1}", TeamKind::Aspl, 3, &enc),
+            Err(PolicyError::Foreign)
+        );
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc).unwrap_err();
+        assert!(e.to_string().contains("team size is 3 in the file but 5"), "{e}");
+        let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc).unwrap_err();
+        assert!(e.to_string().contains("team kind"), "{e}");
+        let other = StateEncoding {
+            pitch_bands: 4,
+            ..StateEncoding::default()
+        };
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 3, &other).unwrap_err();
+        assert!(e.to_string().contains("state encoding"), "{e}");
+        let v2 = json.replace("\"version\":1", "\"version\":2");
+        assert_eq!(
+            TeamPolicy::from_json(&v2, TeamKind::Aspl, 3, &enc),
+            Err(PolicyError::Version(2))
+        );
+    }
+}

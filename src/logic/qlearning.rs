@@ -1,0 +1,391 @@
+//! Q-learning inside the subspace (SPEC section 5; paper section 2.2, equations 2 to 6).
+//!
+//! A [`QTable`] is a dense matrix of rows of Q-values. For an ASPL robot a row is a
+//! (state, level) pair with the 25 actions of that level's subspace; for the pure-Q baseline a
+//! row is a state with all 200 actions. A row is *visited* once an update has touched it:
+//! unvisited rows are what "the table has no entry for this state" means.
+//!
+//! Each learning robot keeps a [`History`] of at most `H_max` entries
+//! `(i(p,t), u(p,t), v(i(p,t)))` with `v(i) = max_k Q(i, u_k)` taken when the entry was made
+//! (equation 3). At the end of a trial, with reward `R(t_e)` (+1 own goal scored, −1 conceded,
+//! 0 time out), [`backup`] walks the list backwards:
+//!
+//! ```text
+//! Q_new(t_e) = R(t_e)                                                  (4)
+//! Q_new(t)   = γ (λ · Q_new(t+1) + (1 − λ) · v(i(t+1)))                (5)
+//! Q(i(t), u(t)) ← Q(i(t), u(t)) + α (Q_new(t) − Q(i(t), u(t)))
+//! ```
+//!
+//! (α = 1 is the paper's plain assignment.) Actions are drawn from the Boltzmann–Gibbs
+//! distribution (equation 6) with inverse temperature β = 1/T:
+//!
+//! ```text
+//! P(u) = exp(β Q(x,u)) / Σ_u' exp(β Q(x,u'))                             (6)
+//! ```
+//!
+//! computed as `exp(β (Q − max Q))` so large Q never overflows. The paper's "T increases
+//! linearly from 0 to 60" is read as β rising linearly from 0 (uniform) to 60 (nearly greedy)
+//! over the training run ([`beta_at`]).
+
+use std::collections::VecDeque;
+
+use serde::{Deserialize, Serialize};
+
+/// The learning hyper-parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LearnConfig {
+    /// α, the learning rate in (0, 1]; 1 is the paper's plain assignment.
+    pub alpha: f32,
+    /// γ, the discount factor per decision cycle, in (0, 1).
+    pub gamma: f32,
+    /// λ, the weight of the learner's own future return against the stored v (paper: 0.9).
+    pub lambda: f32,
+    /// H_max, the longest history list (paper: 100).
+    pub h_max: usize,
+    /// β at the start of the run (0: uniform choice).
+    pub beta_start: f32,
+    /// β at the end of the run (paper: 60).
+    pub beta_end: f32,
+    /// N, the games each ASPL robot learns for before the next one takes over (SPEC 6).
+    pub phase_games: u32,
+}
+
+impl Default for LearnConfig {
+    fn default() -> Self {
+        LearnConfig {
+            alpha: 0.2,
+            gamma: 0.95,
+            lambda: 0.9,
+            h_max: 100,
+            beta_start: 0.0,
+            beta_end: 60.0,
+            phase_games: 20,
+        }
+    }
+}
+
+/// β after `done` of `total` games: linear from `beta_start` to `beta_end`.
+pub fn beta_at(cfg: &LearnConfig, done: u32, total: u32) -> f32 {
+    let t = if total <= 1 {
+        1.0
+    } else {
+        (done as f32 / (total - 1) as f32).min(1.0)
+    };
+    cfg.beta_start + (cfg.beta_end - cfg.beta_start) * t
+}
+
+/// A dense table of Q-values, `rows × width`, all starting at 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QTable {
+    width: usize,
+    values: Vec<f32>,
+    visited: Vec<bool>,
+}
+
+impl QTable {
+    /// A zero table with `rows` rows of `width` actions.
+    pub fn new(rows: usize, width: usize) -> QTable {
+        QTable {
+            width,
+            values: vec![0.0; rows * width],
+            visited: vec![false; rows],
+        }
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.visited.len()
+    }
+
+    /// Actions per row.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// The Q-values of row `r`.
+    pub fn row(&self, r: usize) -> &[f32] {
+        &self.values[r * self.width..(r + 1) * self.width]
+    }
+
+    /// Whether row `r` has ever been updated.
+    pub fn is_visited(&self, r: usize) -> bool {
+        self.visited[r]
+    }
+
+    /// Sets a whole row and marks it visited (used when loading a policy).
+    pub fn set_row(&mut self, r: usize, values: &[f32]) {
+        self.values[r * self.width..(r + 1) * self.width].copy_from_slice(values);
+        self.visited[r] = true;
+    }
+
+    /// `v(i) = max_k Q(i, u_k)` over row `r`.
+    pub fn max(&self, r: usize) -> f32 {
+        self.row(r).iter().copied().fold(f32::NEG_INFINITY, f32::max)
+    }
+
+    /// Moves `Q(r, a)` towards `target` by α and marks the row visited.
+    pub fn update(&mut self, r: usize, a: usize, target: f32, alpha: f32) {
+        let q = &mut self.values[r * self.width + a];
+        *q += alpha * (target - *q);
+        self.visited[r] = true;
+    }
+
+    /// Visited rows in ascending order, with their values.
+    pub fn visited_rows(&self) -> impl Iterator<Item = (usize, &[f32])> {
+        (0..self.rows())
+            .filter(|&r| self.visited[r])
+            .map(|r| (r, self.row(r)))
+    }
+
+    /// Number of distinct states with at least one visited row, when each state owns
+    /// `rows_per_state` consecutive rows.
+    pub fn states_visited(&self, rows_per_state: usize) -> usize {
+        self.visited
+            .chunks(rows_per_state.max(1))
+            .filter(|c| c.iter().any(|&v| v))
+            .count()
+    }
+}
+
+/// One entry of the history list: `(i(p,t), u(p,t), v(i(p,t)))`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HistoryEntry {
+    /// The table row of the input (state, or state and level).
+    pub row: u32,
+    /// The action taken, within the row.
+    pub action: u16,
+    /// `max_k Q(row, u_k)` when the entry was made.
+    pub v: f32,
+}
+
+/// The history list H(p) of one robot, keeping the newest `h_max` entries (equation 3:
+/// `t_s = t_e − H_max + 1`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct History {
+    entries: VecDeque<HistoryEntry>,
+    h_max: usize,
+}
+
+impl History {
+    /// An empty list holding at most `h_max` entries.
+    pub fn new(h_max: usize) -> History {
+        History {
+            entries: VecDeque::with_capacity(h_max),
+            h_max,
+        }
+    }
+
+    /// Appends an entry, dropping the oldest when full.
+    pub fn push(&mut self, e: HistoryEntry) {
+        if self.h_max == 0 {
+            return;
+        }
+        if self.entries.len() == self.h_max {
+            self.entries.pop_front();
+        }
+        self.entries.push_back(e);
+    }
+
+    /// Number of entries.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether the list is empty.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// The entries, oldest first.
+    pub fn entries(&self) -> impl DoubleEndedIterator<Item = &HistoryEntry> {
+        self.entries.iter()
+    }
+
+    /// Empties the list (at every trial end).
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+}
+
+/// The trial-end backup of equations 4 and 5 over `history`, applied to `table`.
+pub fn backup(
+    table: &mut QTable,
+    history: &History,
+    reward: f32,
+    alpha: f32,
+    gamma: f32,
+    lambda: f32,
+) {
+    let mut target = reward;
+    let mut next_v = 0.0;
+    for (k, e) in history.entries().rev().enumerate() {
+        if k > 0 {
+            target = gamma * (lambda * target + (1.0 - lambda) * next_v);
+        }
+        table.update(e.row as usize, e.action as usize, target, alpha);
+        next_v = e.v;
+    }
+}
+
+/// Fills `out` with the Boltzmann probabilities of `q` at inverse temperature `beta`.
+pub fn boltzmann_probs(q: &[f32], beta: f32, out: &mut Vec<f32>) {
+    out.clear();
+    let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    out.extend(q.iter().map(|&x| (beta * (x - max)).exp()));
+    let sum: f32 = out.iter().sum();
+    for p in out.iter_mut() {
+        *p /= sum;
+    }
+}
+
+/// Samples an action from the Boltzmann distribution of `q`, given a uniform draw `u` in
+/// [0, 1). Deterministic in `u`; never overflows (the max is subtracted first).
+pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32) -> usize {
+    let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let sum: f32 = q.iter().map(|&x| (beta * (x - max)).exp()).sum();
+    let mut acc = 0.0;
+    let goal = u * sum;
+    for (i, &x) in q.iter().enumerate() {
+        acc += (beta * (x - max)).exp();
+        if goal < acc {
+            return i;
+        }
+    }
+    // Rounding can leave `goal` at the very top: take the last action with weight.
+    q.iter()
+        .rposition(|&x| (beta * (x - max)).exp() > 0.0)
+        .unwrap_or(0)
+}
+
+/// The greedy action of `q`: the argmax, ties to the lowest index.
+pub fn greedy(q: &[f32]) -> usize {
+    let mut best = 0;
+    for (i, &x) in q.iter().enumerate() {
+        if x.total_cmp(&q[best]).is_gt() {
+            best = i;
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f32, b: f32) -> bool {
+        (a - b).abs() < 1e-6
+    }
+
+    #[test]
+    fn backup_of_a_hand_worked_history() {
+        // Four entries in four different rows, stored v = 0.5, 0.2, -0.4, 0.1 (oldest first).
+        let mut t = QTable::new(4, 3);
+        let mut h = History::new(100);
+        for (row, (action, v)) in [(0, 0.5), (2, 0.2), (1, -0.4), (0, 0.1)].into_iter().enumerate() {
+            h.push(HistoryEntry {
+                row: row as u32,
+                action,
+                v,
+            });
+        }
+        let (gamma, lambda) = (0.9, 0.8);
+        backup(&mut t, &h, 1.0, 1.0, gamma, lambda);
+        // t3: Q_new = R = 1.
+        // t2: 0.9 (0.8·1 + 0.2·v(t3)=0.1)        = 0.9 · 0.82  = 0.738
+        // t1: 0.9 (0.8·0.738 + 0.2·v(t2)=-0.4)   = 0.9 · 0.5104 = 0.45936
+        // t0: 0.9 (0.8·0.45936 + 0.2·v(t1)=0.2)  = 0.9 · 0.407488 = 0.3667392
+        assert!(close(t.row(3)[0], 1.0));
+        assert!(close(t.row(2)[1], 0.738));
+        assert!(close(t.row(1)[2], 0.45936));
+        assert!(close(t.row(0)[0], 0.3667392));
+        assert!(t.is_visited(0) && t.is_visited(3));
+        // With alpha 0.5 a second identical backup moves half the remaining way.
+        let mut t2 = QTable::new(4, 3);
+        backup(&mut t2, &h, 1.0, 0.5, gamma, lambda);
+        assert!(close(t2.row(3)[0], 0.5));
+        backup(&mut t2, &h, 1.0, 0.5, gamma, lambda);
+        assert!(close(t2.row(3)[0], 0.75));
+        // Untouched entries stay zero.
+        assert_eq!(t.row(0)[1], 0.0);
+    }
+
+    #[test]
+    fn negative_reward_propagates_back() {
+        let mut t = QTable::new(2, 1);
+        let mut h = History::new(10);
+        h.push(HistoryEntry { row: 0, action: 0, v: 0.0 });
+        h.push(HistoryEntry { row: 1, action: 0, v: 0.0 });
+        backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0);
+        assert!(close(t.row(1)[0], -1.0));
+        assert!(close(t.row(0)[0], -0.5));
+    }
+
+    #[test]
+    fn history_keeps_the_newest_h_max() {
+        let mut h = History::new(3);
+        for i in 0..5 {
+            h.push(HistoryEntry { row: i, action: 0, v: 0.0 });
+        }
+        let rows: Vec<u32> = h.entries().map(|e| e.row).collect();
+        assert_eq!(rows, vec![2, 3, 4]);
+        h.clear();
+        assert!(h.is_empty());
+    }
+
+    #[test]
+    fn boltzmann_beta_zero_is_uniform() {
+        let mut p = Vec::new();
+        boltzmann_probs(&[1.0, -3.0, 0.5, 10.0], 0.0, &mut p);
+        assert!(p.iter().all(|&x| close(x, 0.25)));
+        // Uniform draws land in each quarter.
+        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.1), 0);
+        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.6), 2);
+        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.99), 3);
+    }
+
+    #[test]
+    fn boltzmann_large_beta_picks_the_argmax() {
+        let q = [0.1, 0.3, 0.29, -1.0];
+        for u in [0.0, 0.3, 0.7, 0.999_999] {
+            assert_eq!(boltzmann_sample(&q, 1.0e4, u), 1);
+        }
+        assert_eq!(greedy(&q), 1);
+    }
+
+    #[test]
+    fn boltzmann_sums_to_one_without_overflow() {
+        let mut p = Vec::new();
+        boltzmann_probs(&[1.0e30, 1.0e30 - 1.0, -1.0e30, 5.0], 60.0, &mut p);
+        assert!(p.iter().all(|x| x.is_finite()));
+        assert!(close(p.iter().sum::<f32>(), 1.0));
+        boltzmann_probs(&[0.2, 0.5, 0.1], 7.0, &mut p);
+        assert!(close(p.iter().sum::<f32>(), 1.0));
+        assert!(p[1] > p[0] && p[0] > p[2]);
+    }
+
+    #[test]
+    fn greedy_ties_go_to_the_lowest_index() {
+        assert_eq!(greedy(&[0.0, 0.0, 0.0]), 0);
+        assert_eq!(greedy(&[-1.0, 2.0, 2.0]), 1);
+    }
+
+    #[test]
+    fn beta_rises_linearly() {
+        let c = LearnConfig::default();
+        assert_eq!(beta_at(&c, 0, 101), 0.0);
+        assert!(close(beta_at(&c, 50, 101), 30.0));
+        assert_eq!(beta_at(&c, 100, 101), 60.0);
+        assert_eq!(beta_at(&c, 500, 101), 60.0);
+    }
+
+    #[test]
+    fn states_visited_counts_state_groups() {
+        let mut t = QTable::new(16, 2);
+        t.update(0, 1, 1.0, 1.0);
+        t.update(1, 0, 1.0, 1.0);
+        t.update(9, 0, 1.0, 1.0);
+        assert_eq!(t.states_visited(8), 2);
+        assert_eq!(t.states_visited(1), 3);
+    }
+}

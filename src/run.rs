@@ -1,0 +1,413 @@
+//! The trainer and evaluator behind `aspl-soccer train` and `aspl-soccer eval`: play games on
+//! the headless app, learn (or not), and write the run folder atomically.
+//!
+//! A run folder holds `curve.csv` (one row per block of games), `summary.json` (the totals,
+//! documented in the README) and, for learning teams, `blue.policy.json` /
+//! `yellow.policy.json`. Every file is written to a temporary name and renamed, so an
+//! interrupted run never leaves a half-written file; a folder that already holds results is
+//! refused unless `force` is set.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::logic::config::{ConfigError, SimConfig, TeamKind};
+use crate::logic::pitch::Team;
+use crate::logic::policy::{PolicyError, TeamPolicy};
+use crate::sim::{GameReport, LearnControl, Policies, TeamStats, headless_app, play_game};
+
+/// The files a finished run writes; any of them present means the folder holds results.
+pub const RUN_FILES: [&str; 4] = ["curve.csv", "summary.json", "blue.policy.json", "yellow.policy.json"];
+
+/// What to run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// The match (team sizes and kinds, weights, hyper-parameters, seed, cycles per game).
+    pub config: SimConfig,
+    /// Games to play.
+    pub games: u32,
+    /// Games per row of `curve.csv` (the paper sums goals every 20 games).
+    pub block: u32,
+    /// The run folder.
+    pub out: PathBuf,
+    /// Overwrite results already in `out`.
+    pub force: bool,
+    /// Policies to start from, per team.
+    pub load: [Option<PathBuf>; 2],
+    /// Learn (train) or play frozen, greedy policies (eval).
+    pub learn: bool,
+    /// Show a progress bar on stderr (it stays hidden when stderr is not a terminal).
+    pub progress: bool,
+}
+
+/// Why a run could not be done.
+#[derive(Debug, Error)]
+pub enum RunError {
+    /// The config is invalid.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// A policy file could not be used.
+    #[error("cannot load {path}: {source}")]
+    Policy {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: PolicyError,
+    },
+    /// A file could not be read or written.
+    #[error("{action} {path}: {source}")]
+    Io {
+        /// What was being done.
+        action: &'static str,
+        /// The file or folder.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The run folder already holds results.
+    #[error("{0} already holds results ({1}); choose another --out or pass --force to overwrite")]
+    OutExists(PathBuf, String),
+    /// Something else about the request is wrong.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// One row of `curve.csv`. Success rates are fractions of the attempts in the block, empty
+/// when the block had none.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CurveRow {
+    /// Block number, from 1.
+    pub block: u32,
+    /// Games played up to the end of the block.
+    pub games: u32,
+    /// Blue goals in the block.
+    pub blue_goals: u32,
+    /// Yellow goals in the block.
+    pub yellow_goals: u32,
+    /// Blue shots that scored / blue shots.
+    pub blue_shot_success: Option<f64>,
+    /// Yellow shots that scored / yellow shots.
+    pub yellow_shot_success: Option<f64>,
+    /// Blue passes completed / blue passes.
+    pub blue_pass_success: Option<f64>,
+    /// Yellow passes completed / yellow passes.
+    pub yellow_pass_success: Option<f64>,
+    /// Collisions between two blue robots.
+    pub blue_collisions: u32,
+    /// Collisions between two yellow robots.
+    pub yellow_collisions: u32,
+    /// Blue shots in the block.
+    pub blue_shots: u32,
+    /// Yellow shots in the block.
+    pub yellow_shots: u32,
+    /// Blue passes in the block.
+    pub blue_passes: u32,
+    /// Yellow passes in the block.
+    pub yellow_passes: u32,
+    /// All robot-robot collisions in the block.
+    pub collisions_all: u32,
+    /// States visited by the blue tables at the end of the block.
+    pub blue_states_visited: usize,
+    /// States visited by the yellow tables at the end of the block.
+    pub yellow_states_visited: usize,
+}
+
+/// A team's totals in `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TeamSummary {
+    /// Team kind.
+    pub kind: TeamKind,
+    /// Robots.
+    pub size: usize,
+    /// Goals scored.
+    pub goals: u32,
+    /// Shots (level-1 kicks).
+    pub shots: u32,
+    /// Shots that scored before another robot touched the ball.
+    pub shots_scored: u32,
+    /// Passes (level-8 kicks).
+    pub passes: u32,
+    /// Passes whose next toucher was a teammate.
+    pub passes_completed: u32,
+    /// Collisions between two robots of this team.
+    pub collisions_own: u32,
+    /// States visited by the team's tables at the end (0 for kinds without tables).
+    pub states_visited: usize,
+    /// Decisions taken at each level, level 1 first.
+    pub levels: [u64; 8],
+}
+
+/// The whole of `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// "train" or "eval".
+    pub mode: &'static str,
+    /// Blue totals.
+    pub blue: TeamSummary,
+    /// Yellow totals.
+    pub yellow: TeamSummary,
+    /// All robot-robot collisions.
+    pub collisions_all: u32,
+    /// Games played.
+    pub games: u32,
+    /// Decision cycles simulated.
+    pub cycles: u64,
+    /// Wall-clock seconds of the run (the one field that differs between identical runs).
+    pub wall_seconds: f64,
+    /// Decision cycles per wall-clock second.
+    pub cycles_per_second: f64,
+    /// The seed.
+    pub seed: u64,
+    /// The full config used.
+    pub config: SimConfig,
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so
+/// readers see either the old file or the whole new one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
+    let io = |action, source| RunError::Io {
+        action,
+        path: path.to_path_buf(),
+        source,
+    };
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let mut f = fs::File::create(&tmp).map_err(|e| io("cannot create", e))?;
+    f.write_all(bytes).map_err(|e| io("cannot write", e))?;
+    f.sync_all().map_err(|e| io("cannot sync", e))?;
+    drop(f);
+    fs::rename(&tmp, path).map_err(|e| io("cannot rename into", e))
+}
+
+fn rate(num: u32, den: u32) -> Option<f64> {
+    (den > 0).then(|| f64::from(num) / f64::from(den))
+}
+
+fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
+    let mut t = [TeamStats::default(), TeamStats::default()];
+    let mut all = 0;
+    for r in reports {
+        for (acc, s) in t.iter_mut().zip(&r.stats.teams) {
+            acc.add(s);
+        }
+        all += r.stats.collisions_all;
+    }
+    let last = reports.last().map_or([0, 0], |r| r.states_visited);
+    let [b, y] = &t;
+    CurveRow {
+        block,
+        games,
+        blue_goals: b.goals,
+        yellow_goals: y.goals,
+        blue_shot_success: rate(b.shots_scored, b.shots),
+        yellow_shot_success: rate(y.shots_scored, y.shots),
+        blue_pass_success: rate(b.passes_completed, b.passes),
+        yellow_pass_success: rate(y.passes_completed, y.passes),
+        blue_collisions: b.collisions_own,
+        yellow_collisions: y.collisions_own,
+        blue_shots: b.shots,
+        yellow_shots: y.shots,
+        blue_passes: b.passes,
+        yellow_passes: y.passes,
+        collisions_all: all,
+        blue_states_visited: last[0],
+        yellow_states_visited: last[1],
+    }
+}
+
+/// The result of a run, also written to the run folder.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    /// The summary written to `summary.json`.
+    pub summary: Summary,
+    /// The rows written to `curve.csv`.
+    pub curve: Vec<CurveRow>,
+    /// Every game's report.
+    pub games: Vec<GameReport>,
+    /// The final tables of each learning team.
+    pub policies: [Option<TeamPolicy>; 2],
+}
+
+/// Checks the request and loads the starting policies; touches no file.
+fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
+    let c = &opts.config;
+    c.validate()?;
+    if opts.games == 0 {
+        return Err(RunError::Invalid("--games must be at least 1".into()));
+    }
+    if opts.block == 0 {
+        return Err(RunError::Invalid("--block must be at least 1".into()));
+    }
+    let mut loaded = [None, None];
+    for team in Team::BOTH {
+        let t = c.team(team);
+        if t.kind == TeamKind::Human {
+            return Err(RunError::Invalid(format!(
+                "{} is `human`, which needs the desktop app; headless runs take aspl, q, scripted or random",
+                team.name()
+            )));
+        }
+        let Some(path) = &opts.load[team.index()] else { continue };
+        if !t.kind.learns() {
+            return Err(RunError::Invalid(format!(
+                "--load-{} given, but {} plays `{}`, which has no policy",
+                team.name(),
+                team.name(),
+                t.kind
+            )));
+        }
+        let text = fs::read_to_string(path).map_err(|source| RunError::Io {
+            action: "cannot read",
+            path: path.clone(),
+            source,
+        })?;
+        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state).map_err(|source| {
+            RunError::Policy {
+                path: path.clone(),
+                source,
+            }
+        })?;
+        loaded[team.index()] = Some(p);
+    }
+    Ok(loaded)
+}
+
+/// Refuses a folder that already holds results (unless forced) and creates it.
+fn claim_out(out: &Path, force: bool) -> Result<(), RunError> {
+    if !force {
+        let present: Vec<&str> = RUN_FILES.iter().copied().filter(|f| out.join(f).exists()).collect();
+        if !present.is_empty() {
+            return Err(RunError::OutExists(out.to_path_buf(), present.join(", ")));
+        }
+    }
+    fs::create_dir_all(out).map_err(|source| RunError::Io {
+        action: "cannot create",
+        path: out.to_path_buf(),
+        source,
+    })
+}
+
+fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) -> TeamSummary {
+    TeamSummary {
+        kind: config.team(team).kind,
+        size: config.team(team).size,
+        goals: t.goals,
+        shots: t.shots,
+        shots_scored: t.shots_scored,
+        passes: t.passes,
+        passes_completed: t.passes_completed,
+        collisions_own: t.collisions_own,
+        states_visited: states,
+        levels: t.levels,
+    }
+}
+
+/// Plays the games of `opts` without writing anything.
+pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
+    let loaded = prepare(opts)?;
+    let c = &opts.config;
+    let mut app = headless_app(c.clone())?;
+    {
+        let world = app.world_mut();
+        let mut policies = world.resource_mut::<Policies>();
+        for (slot, p) in policies.0.iter_mut().zip(loaded) {
+            if p.is_some() {
+                *slot = p;
+            }
+        }
+        let mut control = world.resource_mut::<LearnControl>();
+        control.total_games = opts.games;
+        control.learning = Team::BOTH.map(|t| opts.learn && c.team(t).kind.learns());
+    }
+    let bar = if opts.progress {
+        ProgressBar::with_draw_target(Some(u64::from(opts.games)), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} games  {msg}  [{elapsed_precise} < {eta}]")
+            .expect("a valid template"),
+    );
+    let start = Instant::now();
+    let mut games = Vec::with_capacity(opts.games as usize);
+    let mut curve = Vec::new();
+    let mut totals = [TeamStats::default(), TeamStats::default()];
+    let mut collisions_all = 0;
+    let mut cycles = 0u64;
+    for g in 0..opts.games {
+        let report = play_game(&mut app);
+        for (acc, s) in totals.iter_mut().zip(&report.stats.teams) {
+            acc.add(s);
+        }
+        collisions_all += report.stats.collisions_all;
+        cycles += u64::from(report.cycles);
+        games.push(report);
+        let done = g + 1;
+        if done % opts.block == 0 || done == opts.games {
+            let from = ((done - 1) / opts.block * opts.block) as usize;
+            curve.push(curve_row(curve.len() as u32 + 1, done, &games[from..]));
+        }
+        let secs = start.elapsed().as_secs_f64().max(1e-9);
+        bar.set_message(format!(
+            "goals blue {} : {} yellow  {:.0} cycles/s",
+            totals[0].goals,
+            totals[1].goals,
+            cycles as f64 / secs
+        ));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let wall_seconds = start.elapsed().as_secs_f64();
+    let policies = app.world().resource::<Policies>().0.clone();
+    let states = [0, 1].map(|i| policies[i].as_ref().map_or(0, TeamPolicy::states_visited));
+    let summary = Summary {
+        mode: if opts.learn { "train" } else { "eval" },
+        blue: team_summary(c, Team::Blue, &totals[0], states[0]),
+        yellow: team_summary(c, Team::Yellow, &totals[1], states[1]),
+        collisions_all,
+        games: opts.games,
+        cycles,
+        wall_seconds,
+        cycles_per_second: cycles as f64 / wall_seconds.max(1e-9),
+        seed: c.seed,
+        config: c.clone(),
+    };
+    Ok(RunResult {
+        summary,
+        curve,
+        games,
+        policies,
+    })
+}
+
+/// Plays the games of `opts` and writes the run folder.
+pub fn run(opts: &RunOptions) -> Result<RunResult, RunError> {
+    // Check everything that can fail before the first file is touched.
+    prepare(opts)?;
+    claim_out(&opts.out, opts.force)?;
+    let result = simulate(opts)?;
+    let mut csv_out = csv::Writer::from_writer(Vec::new());
+    for row in &result.curve {
+        csv_out.serialize(row).map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
+    }
+    let csv_bytes = csv_out
+        .into_inner()
+        .map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
+    write_atomic(&opts.out.join("curve.csv"), &csv_bytes)?;
+    if opts.learn {
+        for team in Team::BOTH {
+            if let Some(p) = &result.policies[team.index()] {
+                let path = opts.out.join(format!("{}.policy.json", team.name()));
+                write_atomic(&path, p.to_json(&opts.config.state).as_bytes())?;
+            }
+        }
+    }
+    let json = serde_json::to_string_pretty(&result.summary).expect("a summary always serializes");
+    write_atomic(&opts.out.join("summary.json"), json.as_bytes())?;
+    Ok(result)
+}

@@ -1,0 +1,118 @@
+//! Turns each robot's [`ChosenAction`] into motor commands at every physics step: the drive
+//! force, turning towards the drive direction, and kicks (at most one per cycle).
+
+use bevy::prelude::*;
+use bevy_rapier2d::prelude::*;
+
+use super::referee::register_touch;
+use super::sensing::pose;
+use super::{
+    Ball, BallTracker, ChosenAction, GameStats, HumanCommand, MatchConfig, MatchPitch,
+    MatchState, PendingKick, PotentialField, Robot, SimSystems, StepEvents,
+};
+use crate::logic::action::{ActionInput, Command, heading_vec, kickable, plan};
+use crate::logic::aspl::Level;
+use crate::logic::config::TeamKind;
+use crate::logic::pitch::RobotId;
+
+pub(super) fn plugin(app: &mut App) {
+    // Commands are written just before rapier syncs the bodies.
+    app.add_systems(FixedUpdate, apply_actions.in_set(SimSystems::Actuate));
+}
+
+/// Gain of the heading controller (1/s): angular velocity per radian of heading error.
+const TURN_GAIN: f32 = 20.0;
+
+fn apply_actions(
+    config: Res<MatchConfig>,
+    pitch: Res<MatchPitch>,
+    state: Res<MatchState>,
+    mut events: ResMut<StepEvents>,
+    mut tracker: ResMut<BallTracker>,
+    mut stats: ResMut<GameStats>,
+    mut ball: Single<(&Transform, &mut Velocity), With<Ball>>,
+    mut robots: Query<
+        (
+            &Robot,
+            &Transform,
+            &PotentialField,
+            &HumanCommand,
+            &mut ChosenAction,
+            &mut ExternalForce,
+            &mut Velocity,
+        ),
+        Without<Ball>,
+    >,
+    mut positions: Local<Vec<(RobotId, Vec2)>>,
+) {
+    positions.clear();
+    positions.extend(robots.iter().map(|(r, t, ..)| (r.id, t.translation.truncate())));
+    let ball_pos = ball.0.translation.truncate();
+    let p = &config.robot;
+    for (robot, t, field, human, mut chosen, mut force, mut vel) in &mut robots {
+        let id = robot.id;
+        let (me, heading) = pose(t);
+        let receiver = chosen.receiver.and_then(|n| {
+            positions
+                .iter()
+                .find(|(o, _)| o.team == id.team && o.number == n)
+                .map(|(_, pos)| *pos)
+        });
+        let inp = ActionInput {
+            me,
+            heading,
+            ball: ball_pos,
+            goal: pitch.opponent_goal(id.team),
+            own_goal: pitch.own_goal(id.team),
+            home: robot.home,
+            escape: field.potentials.v_rp_q,
+            receiver,
+        };
+        let human_driven = config.team(id.team).kind == TeamKind::Human
+            && (human.drive != Vec2::ZERO || human.kick);
+        let cmd = if human_driven {
+            let kick = (human.kick && !chosen.kicked && kickable(&inp, p))
+                .then(|| heading_vec(heading) * p.kick_speed_max_mps);
+            Command {
+                drive: human.drive * p.force_max_n,
+                kick,
+            }
+        } else {
+            plan(chosen.level, chosen.action, &inp, p, !chosen.kicked)
+        };
+        if let Some(v) = cmd.kick {
+            ball.1.linear = v;
+            chosen.kicked = true;
+            events.kicks.push((id, chosen.level, v));
+            register_touch(&mut tracker, &mut stats, id, state.step, config.steps_per_cycle);
+            let team = &mut stats.teams[id.team.index()];
+            match chosen.level {
+                Level::KickToGoal => team.shots += 1,
+                Level::Pass => team.passes += 1,
+                _ => {}
+            }
+            if matches!(chosen.level, Level::KickToGoal | Level::Pass) {
+                tracker.pending = Some(PendingKick {
+                    by: id,
+                    pass: chosen.level == Level::Pass,
+                    step: state.step,
+                });
+            }
+        }
+        if force.force != cmd.drive {
+            force.force = cmd.drive;
+        }
+        // Turn to face the drive direction; hold the heading when standing still.
+        let want = if cmd.drive.length_squared() > 1e-6 {
+            cmd.drive.to_angle()
+        } else {
+            heading
+        };
+        let err = (want - heading + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU)
+            - std::f32::consts::PI;
+        let spin = (err * TURN_GAIN).clamp(-p.turn_rate_max, p.turn_rate_max);
+        if vel.angular != spin {
+            vel.angular = spin;
+        }
+    }
+}

@@ -1,0 +1,128 @@
+//! The decision of each robot at the start of a cycle: potentials, the level from ε, and the
+//! action inside the level's subspace (or over all 200 actions for the pure-Q baseline).
+
+use bevy::prelude::*;
+use rand::RngExt;
+
+use super::{
+    AsplLevel, ChosenAction, GameStats, LearnControl, Learner, MatchConfig, MatchPitch,
+    MatchState, Perception, Policies, PotentialField, Robot, RobotRng, SimSystems,
+};
+use crate::logic::aspl::{
+    ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context,
+    select_level,
+};
+use crate::logic::config::TeamKind;
+use crate::logic::field::potentials;
+use crate::logic::qlearning::{HistoryEntry, beta_at, boltzmann_sample, greedy};
+
+pub(super) fn plugin(app: &mut App) {
+    // Each step feeds the next: potentials need the perception, the level needs the
+    // potentials, the choice needs the level.
+    app.add_systems(FixedUpdate, update_potentials.in_set(SimSystems::Potentials));
+    app.add_systems(FixedUpdate, select_levels.in_set(SimSystems::Level));
+    app.add_systems(FixedUpdate, choose_actions.in_set(SimSystems::Choose));
+}
+
+fn update_potentials(
+    config: Res<MatchConfig>,
+    pitch: Res<MatchPitch>,
+    mut robots: Query<(&Perception, &mut PotentialField)>,
+) {
+    for (p, mut field) in &mut robots {
+        let pot = potentials(p, &config.potentials);
+        field.potentials = pot;
+        field.context = rule_context(p, &pot, &pitch, &config.potentials);
+    }
+}
+
+fn select_levels(config: Res<MatchConfig>, mut robots: Query<(&Robot, &PotentialField, &mut AsplLevel)>) {
+    for (robot, field, mut level) in &mut robots {
+        // Only ASPL robots use ε; the others get their level from the action they choose.
+        if config.team(robot.id.team).kind == TeamKind::Aspl {
+            level.0 = select_level(&field.context, &config.rule);
+        }
+    }
+}
+
+fn choose_actions(
+    config: Res<MatchConfig>,
+    pitch: Res<MatchPitch>,
+    state: Res<MatchState>,
+    control: Res<LearnControl>,
+    policies: Res<Policies>,
+    mut stats: ResMut<GameStats>,
+    mut robots: Query<(
+        &Robot,
+        &Perception,
+        &PotentialField,
+        &mut AsplLevel,
+        &mut ChosenAction,
+        &mut Learner,
+        &mut RobotRng,
+    )>,
+) {
+    let beta = beta_at(&config.learning, state.game, control.total_games);
+    for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
+        let team = robot.id.team;
+        let s = config.state.encode(perception, &pitch);
+        let policy = policies.0[team.index()].as_ref();
+        let learning = learner.learning && control.learning[team.index()];
+        let (lvl, action) = match config.team(team).kind {
+            TeamKind::Aspl => {
+                let Some(policy) = policy else { continue };
+                let table = &policy.tables[policy.table_for(robot.id.number)];
+                let row = s as usize * LEVELS + level.index();
+                let a = if learning {
+                    let a = boltzmann_sample(table.row(row), beta, rng.random::<f32>());
+                    learner.history.push(HistoryEntry {
+                        row: row as u32,
+                        action: a as u16,
+                        v: table.max(row),
+                    });
+                    a
+                } else if table.is_visited(row) {
+                    greedy(table.row(row))
+                } else {
+                    NEUTRAL_ACTION
+                };
+                (level.0, a)
+            }
+            TeamKind::Q => {
+                let Some(policy) = policy else { continue };
+                let table = &policy.tables[0];
+                let row = s as usize;
+                let u = if learning {
+                    let u = boltzmann_sample(table.row(row), beta, rng.random::<f32>());
+                    learner.history.push(HistoryEntry {
+                        row: row as u32,
+                        action: u as u16,
+                        v: table.max(row),
+                    });
+                    u
+                } else if table.is_visited(row) {
+                    greedy(table.row(row))
+                } else {
+                    rng.random_range(0..ALL_ACTIONS)
+                };
+                (Level::from_index(u / SUBSPACE), u % SUBSPACE)
+            }
+            TeamKind::Scripted => (Level::KickToGoal, action_index(2, 4)),
+            TeamKind::Random => {
+                let u = rng.random_range(0..ALL_ACTIONS);
+                (Level::from_index(u / SUBSPACE), u % SUBSPACE)
+            }
+            // The human's own robot is driven by `HumanCommand`; the others hold position.
+            TeamKind::Human => (Level::Search, action_index(2, 3)),
+        };
+        level.0 = lvl;
+        *chosen = ChosenAction {
+            level: lvl,
+            action,
+            receiver: field.context.free_teammate.map(|(n, _)| n),
+            state: s,
+            kicked: false,
+        };
+        stats.teams[team.index()].levels[lvl.index()] += 1;
+    }
+}

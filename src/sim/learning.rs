@@ -1,0 +1,71 @@
+//! The trial-end backup (equations 4 and 5) for every robot in its learning phase, and the
+//! game log written when a game ends.
+
+use bevy::prelude::*;
+
+use super::{
+    GameLog, GameReport, GameStats, LearnControl, Learner, MatchConfig, MatchState, Policies,
+    Robot, SimSystems, StepEvents,
+};
+use crate::logic::pitch::RobotId;
+use crate::logic::qlearning::backup;
+
+pub(super) fn plugin(app: &mut App) {
+    // The game is logged after the last backup, so its report counts the final states.
+    app.add_systems(
+        FixedUpdate,
+        (learn_at_trial_end, log_finished_game).chain().in_set(SimSystems::Learn),
+    );
+}
+
+fn learn_at_trial_end(
+    config: Res<MatchConfig>,
+    events: Res<StepEvents>,
+    control: Res<LearnControl>,
+    mut policies: ResMut<Policies>,
+    mut robots: Query<(Entity, &Robot, &mut Learner)>,
+    mut order: Local<Vec<(RobotId, Entity)>>,
+) {
+    let Some(end) = events.trial_end else { return };
+    let l = &config.learning;
+    // Pure-Q robots share one table, so the order of their backups matters: canonical.
+    order.clear();
+    order.extend(robots.iter().map(|(e, r, _)| (r.id, e)));
+    order.sort();
+    for &(id, entity) in order.iter() {
+        let Ok((_, _, mut learner)) = robots.get_mut(entity) else { continue };
+        if learner.learning && control.learning[id.team.index()]
+            && let Some(policy) = policies.0[id.team.index()].as_mut()
+        {
+            let t = policy.table_for(id.number);
+            backup(&mut policy.tables[t], &learner.history, end.reward(id.team), l.alpha, l.gamma, l.lambda);
+        }
+        learner.history.clear();
+    }
+}
+
+fn log_finished_game(
+    state: Res<MatchState>,
+    stats: Res<GameStats>,
+    control: Res<LearnControl>,
+    mut policies: ResMut<Policies>,
+    mut log: ResMut<GameLog>,
+) {
+    if !state.game_over {
+        return;
+    }
+    for (i, p) in policies.0.iter_mut().enumerate() {
+        if let Some(p) = p
+            && control.learning[i]
+        {
+            p.games_trained += 1;
+        }
+    }
+    let states_visited = [0, 1].map(|i| policies.0[i].as_ref().map_or(0, |p| p.states_visited()));
+    log.0.push(GameReport {
+        game: state.game,
+        cycles: state.cycle,
+        stats: stats.clone(),
+        states_visited,
+    });
+}

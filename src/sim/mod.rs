@@ -1,0 +1,161 @@
+//! The simulation as Bevy ECS: [`SimPlugin`] runs one physics step per `FixedUpdate` in the
+//! named [`SimSystems`] sets, and [`headless_app`] builds the windowless app that the trainer,
+//! the benchmark and the tests step by hand.
+//!
+//! The sim never knows it is being watched: it has no sprites, no UI and no pixels. A front
+//! end reads the components and resources here and writes requests into [`SimControl`].
+
+use bevy::app::{FixedMain, FixedMainScheduleOrder};
+use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use bevy::prelude::*;
+use bevy::time::TimeUpdateStrategy;
+use std::time::Duration;
+
+use crate::logic::config::{ConfigError, SimConfig};
+
+mod actuation;
+mod decision;
+mod learning;
+mod physics;
+mod referee;
+mod sensing;
+mod spawn;
+mod world;
+
+pub use world::*;
+
+/// One simulation step, in order. Rapier steps inside [`SimSystems::Physics`]. The four
+/// decision sets run only on the first physics step of each decision cycle.
+/// When adding a variant, order it in [`SimPlugin::build`].
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SimSystems {
+    /// Apply [`SimControl`] requests, start a new game after the last one ended, mark
+    /// whether this step begins a decision cycle.
+    Control,
+    /// Build each robot's [`Perception`] from the ball, the goals and the robots in view.
+    Sense,
+    /// Compute each robot's four potentials and the inputs of the rule ε.
+    Potentials,
+    /// Map the potentials to an ASPL level with the rule ε.
+    Level,
+    /// Choose (direction, force) inside the level's subspace (or over all 200 actions for
+    /// pure Q) and record it in the learner's history.
+    Choose,
+    /// Turn the chosen actions into drive forces, turning and kicks (every physics step).
+    Actuate,
+    /// Rapier: sync the bodies, step the world, write the results back.
+    Physics,
+    /// Touches and collisions from rapier's contact events; goals, kick-off, stuck and
+    /// escaped balls, trial and game ends.
+    Referee,
+    /// At a trial end, the backup of equations 4 and 5 for the robots that learn.
+    Learn,
+}
+
+/// The whole simulation: physics, robots, referee and learning, configured by a
+/// [`SimConfig`].
+pub struct SimPlugin {
+    /// The match to simulate.
+    pub config: SimConfig,
+}
+
+impl Plugin for SimPlugin {
+    fn build(&self, app: &mut App) {
+        app.insert_resource(MatchConfig(self.config.clone()));
+        app.add_plugins((
+            physics::plugin,
+            spawn::plugin,
+            referee::plugin,
+            sensing::plugin,
+            decision::plugin,
+            actuation::plugin,
+            learning::plugin,
+        ));
+        app.configure_sets(
+            FixedUpdate,
+            (
+                SimSystems::Control,
+                SimSystems::Sense,
+                SimSystems::Potentials,
+                SimSystems::Level,
+                SimSystems::Choose,
+                SimSystems::Actuate,
+                SimSystems::Physics,
+                SimSystems::Referee,
+                SimSystems::Learn,
+            )
+                .chain(),
+        );
+        // The decision sets only run when a cycle begins; every set is gated by the pause.
+        app.configure_sets(
+            FixedUpdate,
+            (
+                SimSystems::Sense,
+                SimSystems::Potentials,
+                SimSystems::Level,
+                SimSystems::Choose,
+            )
+                .run_if(is_decision_step),
+        );
+    }
+}
+
+/// Run condition: this physics step begins a decision cycle.
+pub fn is_decision_step(state: Res<MatchState>) -> bool {
+    state.decision_step
+}
+
+/// A windowless app that simulates `config`. Step it with [`step`] (one physics step) or
+/// [`play_game`]; every schedule it runs uses the single-threaded executor, since a small
+/// world's step costs less than waking worker threads. Independent games run in parallel
+/// in separate apps instead.
+pub fn headless_app(config: SimConfig) -> Result<App, ConfigError> {
+    config.validate()?;
+    let mut app = App::new();
+    app.add_plugins((MinimalPlugins, TransformPlugin, SimPlugin { config }));
+    // The fixed loop is never driven by wall-clock time here: `step` runs it directly.
+    app.insert_resource(TimeUpdateStrategy::ManualDuration(Duration::ZERO));
+    let fixed: Vec<_> = app.world().resource::<FixedMainScheduleOrder>().labels.clone();
+    let main = [
+        Main.intern(),
+        First.intern(),
+        PreUpdate.intern(),
+        RunFixedMainLoop.intern(),
+        Update.intern(),
+        PostUpdate.intern(),
+        Last.intern(),
+        FixedMain.intern(),
+    ];
+    for label in fixed.into_iter().chain(main) {
+        app.edit_schedule(label, |s| {
+            s.set_executor(SingleThreadedExecutor::new());
+        });
+    }
+    app.finish();
+    app.cleanup();
+    // Runs the startup schedules (spawning the pitch) and no fixed step.
+    app.update();
+    Ok(app)
+}
+
+/// Runs exactly one physics step of the simulation.
+pub fn step(app: &mut App) {
+    app.world_mut().run_schedule(FixedMain);
+}
+
+/// Steps until the current game ends and returns its report. The next step starts a new
+/// game (kick-off, learners of the next phase).
+pub fn play_game(app: &mut App) -> GameReport {
+    loop {
+        step(app);
+        if app.world().resource::<MatchState>().game_over {
+            break;
+        }
+    }
+    app.world()
+        .resource::<GameLog>()
+        .0
+        .last()
+        .cloned()
+        .expect("a finished game is logged")
+}

@@ -1,0 +1,149 @@
+//! The command line: a smoke run, its files, and clear errors for bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn cli(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aspl-soccer")).args(args).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Runs and expects failure with every `needle` in stderr.
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let o = cli(args);
+    let e = stderr(&o);
+    assert!(!o.status.success(), "{args:?} should fail");
+    assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
+    for n in needles {
+        assert!(e.contains(n), "{args:?}: `{n}` not in: {e}");
+    }
+}
+
+fn train(out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "train", "--team-size", "1", "--games", "3", "--cycles", "60", "--quiet", "--out",
+    ];
+    args.push(out.to_str().unwrap());
+    args.extend_from_slice(extra);
+    cli(&args)
+}
+
+#[test]
+fn train_writes_the_run_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let o = train(&out, &["--block", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let curve = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+    let mut lines = curve.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with(
+        "block,games,blue_goals,yellow_goals,blue_shot_success,yellow_shot_success,\
+         blue_pass_success,yellow_pass_success,blue_collisions,yellow_collisions"
+    ));
+    assert_eq!(lines.count(), 2, "blocks of 2 games: 2 + 1");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for team in ["blue", "yellow"] {
+        for key in [
+            "kind", "goals", "shots", "shots_scored", "passes", "passes_completed",
+            "collisions_own", "states_visited", "levels",
+        ] {
+            assert!(s[team].get(key).is_some(), "{team}.{key} missing");
+        }
+    }
+    for key in ["collisions_all", "games", "cycles", "wall_seconds", "seed", "config"] {
+        assert!(s.get(key).is_some(), "{key} missing");
+    }
+    assert_eq!(s["games"], 3);
+    assert_eq!(s["cycles"], 180);
+    assert_eq!(s["blue"]["kind"], "aspl");
+    assert!(out.join("blue.policy.json").exists() && out.join("yellow.policy.json").exists());
+    // A second run into the same folder is refused, and nothing is destroyed.
+    let before = std::fs::read(out.join("summary.json")).unwrap();
+    let o = train(&out, &[]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("already holds results"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(out.join("summary.json")).unwrap(), before);
+    assert!(train(&out, &["--force"]).status.success());
+    // The saved policies load back, for training on or for evaluation.
+    let blue = out.join("blue.policy.json");
+    let yellow = out.join("yellow.policy.json");
+    let o = cli(&[
+        "eval", "--team-size", "1", "--games", "2", "--cycles", "60", "--quiet", "--out",
+        dir.path().join("eval").to_str().unwrap(), "--load-blue", blue.to_str().unwrap(),
+        "--load-yellow", yellow.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // A policy trained at 1 a side does not fit a team of 3.
+    fails_with(
+        &["train", "--team-size", "3", "--games", "1", "--cycles", "10", "--quiet", "--out",
+          dir.path().join("x").to_str().unwrap(), "--load-blue", blue.to_str().unwrap()],
+        &["team size is 1 in the file but 3 in the config"],
+    );
+    // Truncated and foreign policy files.
+    let text = std::fs::read_to_string(&blue).unwrap();
+    let cut = dir.path().join("cut.json");
+    std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
+    fails_with(
+        &["train", "--team-size", "1", "--out", dir.path().join("y").to_str().unwrap(),
+          "--load-blue", cut.to_str().unwrap()],
+        &["cut.json", "truncated"],
+    );
+    let foreign = dir.path().join("foreign.json");
+    std::fs::write(&foreign, "{\"weights\": [1, 2, 3]}").unwrap();
+    fails_with(
+        &["train", "--team-size", "1", "--out", dir.path().join("z").to_str().unwrap(),
+          "--load-blue", foreign.to_str().unwrap()],
+        &["not an aspl-soccer policy"],
+    );
+    assert!(!dir.path().join("y").exists() && !dir.path().join("z").exists(), "nothing written");
+}
+
+#[test]
+fn bad_flags_are_named() {
+    fails_with(&["train", "--team-size", "0"], &["--team-size", "0"]);
+    fails_with(&["train", "--team-size", "40"], &["--team-size", "40"]);
+    fails_with(&["train", "--blue", "goalie"], &["goalie", "aspl, q, scripted, random"]);
+    fails_with(&["train", "--blue", "human", "--out", "/nonexistent/never"], &["human", "desktop"]);
+    fails_with(&["train", "--load-blue", "/nonexistent/p.json", "--out", "/nonexistent/never"], &["/nonexistent/p.json"]);
+}
+
+#[test]
+fn bad_configs_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: &[(&str, &[&str])] = &[
+        ("(sede: 1)", &["sede"]),
+        ("(blue: (size: 0))", &["blue.size", "1 to 11"]),
+        ("(yellow: (size: 12))", &["yellow.size", "1 to 11"]),
+        ("(potentials: (opponent: -2.0))", &["potentials.opponent", "[0, inf)"]),
+        ("(learning: (gamma: 1.5))", &["learning.gamma", "(0, 1)"]),
+        ("(blue: (kind: wizard))", &["wizard"]),
+        ("(learning: (alpha: 0.5)", &["invalid config"]),
+    ];
+    for (i, (text, needles)) in cases.iter().enumerate() {
+        let path = dir.path().join(format!("bad{i}.ron"));
+        std::fs::write(&path, text).unwrap();
+        let out = dir.path().join(format!("out{i}"));
+        fails_with(
+            &["train", "--config", path.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            needles,
+        );
+        fails_with(&["config", "--check", path.to_str().unwrap()], needles);
+        assert!(!out.exists(), "a bad config writes nothing");
+    }
+}
+
+#[test]
+fn config_prints_a_default_that_checks() {
+    let o = cli(&["config"]);
+    assert!(o.status.success());
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("default.ron");
+    std::fs::write(&path, &o.stdout).unwrap();
+    let o = cli(&["config", "--check", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

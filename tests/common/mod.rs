@@ -1,0 +1,34 @@
+//! Shared helpers of the integration tests.
+#![allow(dead_code, reason = "each test file uses a different subset")]
+
+use aspl_soccer::logic::config::{SimConfig, TeamKind};
+use aspl_soccer::run::RunOptions;
+use std::path::PathBuf;
+
+/// A config of `size` a side with the given kinds and short games.
+pub fn config(size: usize, blue: TeamKind, yellow: TeamKind, cycles: u32, seed: u64) -> SimConfig {
+    let mut c = SimConfig {
+        seed,
+        cycles_per_game: cycles,
+        ..SimConfig::default()
+    };
+    c.blue.size = size;
+    c.yellow.size = size;
+    c.blue.kind = blue;
+    c.yellow.kind = yellow;
+    c
+}
+
+/// Run options that learn for `games` games into `out`, quietly.
+pub fn options(config: SimConfig, games: u32, out: PathBuf) -> RunOptions {
+    RunOptions {
+        config,
+        games,
+        block: 20,
+        out,
+        force: false,
+        load: [None, None],
+        learn: true,
+        progress: false,
+    }
+}

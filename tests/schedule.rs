@@ -1,0 +1,106 @@
+//! The headless schedule: goals, kick-off, trial ends and rewards, schedule hygiene.
+
+mod common;
+
+use aspl_soccer::logic::config::TeamKind;
+use aspl_soccer::logic::pitch::Team;
+use aspl_soccer::sim::{
+    Ball, GameStats, MatchPitch, MatchState, Policies, Robot, StepEvents, headless_app, step,
+};
+use bevy::prelude::*;
+use bevy_rapier2d::prelude::Velocity;
+
+fn ball_pos(app: &mut App) -> Vec2 {
+    let w = app.world_mut();
+    let mut q = w.query_filtered::<&Transform, With<Ball>>();
+    q.single(w).unwrap().translation.truncate()
+}
+
+#[test]
+fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
+    let mut app = headless_app(common::config(2, TeamKind::Q, TeamKind::Q, 3000, 1)).unwrap();
+    // One decision step so every robot has a history entry, then roll the ball into
+    // Yellow's goal (at +x) from just in front of it.
+    step(&mut app);
+    let hl = app.world().resource::<MatchPitch>().half_length();
+    {
+        let w = app.world_mut();
+        let mut q = w.query_filtered::<(&mut Transform, &mut Velocity), With<Ball>>();
+        let (mut t, mut v) = q.single_mut(w).unwrap();
+        t.translation = Vec3::new(hl - 0.06, 0.0, 0.0);
+        v.linear = Vec2::new(2.0, 0.0);
+    }
+    let mut trial_ends = Vec::new();
+    let mut goal_step = None;
+    for i in 0..120 {
+        step(&mut app);
+        if let Some(end) = app.world().resource::<StepEvents>().trial_end {
+            trial_ends.push(end);
+            goal_step.get_or_insert(i);
+        }
+        if goal_step == Some(i) {
+            // The goal step: the ball is in the pocket, the kick-off comes next step.
+            assert!(ball_pos(&mut app).x > hl);
+        } else if goal_step == Some(i - 1) {
+            assert!(ball_pos(&mut app).length() < 0.05, "ball back on the centre spot");
+            let w = app.world_mut();
+            let mut robots = w.query::<(&Robot, &Transform)>();
+            for (r, t) in robots.iter(w) {
+                assert!(t.translation.truncate().distance(r.home) < 0.05, "{:?} at home", r.id);
+            }
+        }
+    }
+    assert_eq!(trial_ends.len(), 1, "exactly one trial end: {trial_ends:?}");
+    assert_eq!(trial_ends[0].scorer, Some(Team::Blue));
+    assert_eq!(trial_ends[0].reward(Team::Blue), 1.0);
+    assert_eq!(trial_ends[0].reward(Team::Yellow), -1.0);
+    assert_eq!(app.world().resource::<MatchState>().score, [1, 0]);
+    assert_eq!(app.world().resource::<GameStats>().teams[0].goals, 1);
+    // The backup used R = +1 for the scorers and -1 for the others.
+    let policies = app.world().resource::<Policies>();
+    let blue = &policies.0[0].as_ref().unwrap().tables[0];
+    let yellow = &policies.0[1].as_ref().unwrap().tables[0];
+    let values = |t: &aspl_soccer::logic::qlearning::QTable| -> Vec<f32> {
+        t.visited_rows().flat_map(|(_, r)| r.to_vec()).filter(|v| *v != 0.0).collect()
+    };
+    let (b, y) = (values(blue), values(yellow));
+    assert!(!b.is_empty() && b.iter().all(|v| *v > 0.0), "blue learned +1: {b:?}");
+    assert!(!y.is_empty() && y.iter().all(|v| *v < 0.0), "yellow learned -1: {y:?}");
+}
+
+#[test]
+fn a_game_ends_after_its_cycles_with_a_time_out_trial() {
+    let mut app = headless_app(common::config(1, TeamKind::Random, TeamKind::Random, 50, 3)).unwrap();
+    let r = aspl_soccer::sim::play_game(&mut app);
+    assert_eq!(r.cycles, 50);
+    let state = app.world().resource::<MatchState>();
+    assert!(state.game_over);
+    assert_eq!(state.step, 300, "6 physics steps per decision cycle");
+    // The next game starts from zero.
+    let r2 = aspl_soccer::sim::play_game(&mut app);
+    assert_eq!((r2.game, r2.cycles), (1, 50));
+}
+
+#[test]
+fn every_team_size_from_1_to_11_runs() {
+    for n in [1, 2, 4, 7, 11] {
+        let mut app = headless_app(common::config(n, TeamKind::Aspl, TeamKind::Q, 20, 5)).unwrap();
+        let r = aspl_soccer::sim::play_game(&mut app);
+        let decisions: u64 = r.stats.teams.iter().flat_map(|t| t.levels).sum();
+        assert_eq!(decisions, 2 * n as u64 * 20, "every robot decides every cycle at {n} a side");
+    }
+}
+
+#[test]
+fn robots_stay_on_the_pitch() {
+    let mut app = headless_app(common::config(5, TeamKind::Random, TeamKind::Scripted, 300, 9)).unwrap();
+    let pitch = *app.world().resource::<MatchPitch>();
+    for _ in 0..1800 {
+        step(&mut app);
+        let w = app.world_mut();
+        let mut q = w.query::<&Transform>();
+        for t in q.iter(w) {
+            assert!(!pitch.is_escaped(t.translation.truncate()));
+        }
+    }
+}
