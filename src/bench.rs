@@ -67,9 +67,17 @@ pub fn floor_cycles_per_second(team_size: usize, cycles: u32) -> f64 {
                 RigidBodyBuilder::fixed().translation(center),
                 ColliderBuilder::cuboid(half.x, half.y),
             ),
-            WallShape::Triangle([a, b, t]) => (RigidBodyBuilder::fixed(), ColliderBuilder::triangle(a, b, t)),
+            WallShape::Triangle([a, b, t]) => (
+                RigidBodyBuilder::fixed(),
+                ColliderBuilder::triangle(a, b, t),
+            ),
         };
-        world.insert(body, collider.restitution(WALL_RESTITUTION).friction(WALL_FRICTION));
+        world.insert(
+            body,
+            collider
+                .restitution(WALL_RESTITUTION)
+                .friction(WALL_FRICTION),
+        );
     }
     let (ball, _) = world.insert(
         RigidBodyBuilder::dynamic()

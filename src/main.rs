@@ -88,7 +88,8 @@ struct MatchArgs {
 }
 
 fn load_config(path: &Path) -> Result<SimConfig> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read config {}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read config {}", path.display()))?;
     SimConfig::from_ron(&text).with_context(|| format!("config {}", path.display()))
 }
 
@@ -150,10 +151,17 @@ fn real_main() -> Result<()> {
         Command::Eval(a) => print_run(&match_options(a, false)?)?,
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
         Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
-        Command::Bench { sizes, games, cycles } => {
+        Command::Bench {
+            sizes,
+            games,
+            cycles,
+        } => {
             println!("team size | sim cycles/s | rapier-only cycles/s | floor / sim");
             for n in sizes {
-                anyhow::ensure!((1..=11).contains(&n), "--sizes: team size {n} is not in 1..=11");
+                anyhow::ensure!(
+                    (1..=11).contains(&n),
+                    "--sizes: team size {n} is not in 1..=11"
+                );
                 let row = bench(n, games.max(1), cycles.max(1));
                 println!(
                     "{:>9} | {:>12.0} | {:>20.0} | {:>5.2}x",

@@ -22,7 +22,12 @@ use crate::logic::policy::{PolicyError, TeamPolicy};
 use crate::sim::{GameReport, LearnControl, Policies, TeamStats, headless_app, play_game};
 
 /// The files a finished run writes; any of them present means the folder holds results.
-pub const RUN_FILES: [&str; 4] = ["curve.csv", "summary.json", "blue.policy.json", "yellow.policy.json"];
+pub const RUN_FILES: [&str; 4] = [
+    "curve.csv",
+    "summary.json",
+    "blue.policy.json",
+    "yellow.policy.json",
+];
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -252,7 +257,9 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
                 team.name()
             )));
         }
-        let Some(path) = &opts.load[team.index()] else { continue };
+        let Some(path) = &opts.load[team.index()] else {
+            continue;
+        };
         if !t.kind.learns() {
             return Err(RunError::Invalid(format!(
                 "--load-{} given, but {} plays `{}`, which has no policy",
@@ -280,7 +287,11 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
 /// Refuses a folder that already holds results (unless forced) and creates it.
 fn claim_out(out: &Path, force: bool) -> Result<(), RunError> {
     if !force {
-        let present: Vec<&str> = RUN_FILES.iter().copied().filter(|f| out.join(f).exists()).collect();
+        let present: Vec<&str> = RUN_FILES
+            .iter()
+            .copied()
+            .filter(|f| out.join(f).exists())
+            .collect();
         if !present.is_empty() {
             return Err(RunError::OutExists(out.to_path_buf(), present.join(", ")));
         }
@@ -330,8 +341,10 @@ pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
         ProgressBar::hidden()
     };
     bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} games  {msg}  [{elapsed_precise} < {eta}]")
-            .expect("a valid template"),
+        ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} games  {msg}  [{elapsed_precise} < {eta}]",
+        )
+        .expect("a valid template"),
     );
     let start = Instant::now();
     let mut games = Vec::with_capacity(opts.games as usize);
@@ -393,7 +406,9 @@ pub fn run(opts: &RunOptions) -> Result<RunResult, RunError> {
     let result = simulate(opts)?;
     let mut csv_out = csv::Writer::from_writer(Vec::new());
     for row in &result.curve {
-        csv_out.serialize(row).map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
+        csv_out
+            .serialize(row)
+            .map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
     }
     let csv_bytes = csv_out
         .into_inner()

@@ -4,7 +4,10 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 fn cli(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aspl-soccer")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_aspl-soccer"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn stderr(o: &Output) -> String {
@@ -24,7 +27,15 @@ fn fails_with(args: &[&str], needles: &[&str]) {
 
 fn train(out: &Path, extra: &[&str]) -> Output {
     let mut args = vec![
-        "train", "--team-size", "1", "--games", "3", "--cycles", "60", "--quiet", "--out",
+        "train",
+        "--team-size",
+        "1",
+        "--games",
+        "3",
+        "--cycles",
+        "60",
+        "--quiet",
+        "--out",
     ];
     args.push(out.to_str().unwrap());
     args.extend_from_slice(extra);
@@ -49,13 +60,27 @@ fn train_writes_the_run_folder() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     for team in ["blue", "yellow"] {
         for key in [
-            "kind", "goals", "shots", "shots_scored", "passes", "passes_completed",
-            "collisions_own", "states_visited", "levels",
+            "kind",
+            "goals",
+            "shots",
+            "shots_scored",
+            "passes",
+            "passes_completed",
+            "collisions_own",
+            "states_visited",
+            "levels",
         ] {
             assert!(s[team].get(key).is_some(), "{team}.{key} missing");
         }
     }
-    for key in ["collisions_all", "games", "cycles", "wall_seconds", "seed", "config"] {
+    for key in [
+        "collisions_all",
+        "games",
+        "cycles",
+        "wall_seconds",
+        "seed",
+        "config",
+    ] {
         assert!(s.get(key).is_some(), "{key} missing");
     }
     assert_eq!(s["games"], 3);
@@ -66,22 +91,49 @@ fn train_writes_the_run_folder() {
     let before = std::fs::read(out.join("summary.json")).unwrap();
     let o = train(&out, &[]);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("already holds results"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("already holds results"),
+        "{}",
+        stderr(&o)
+    );
     assert_eq!(std::fs::read(out.join("summary.json")).unwrap(), before);
     assert!(train(&out, &["--force"]).status.success());
     // The saved policies load back, for training on or for evaluation.
     let blue = out.join("blue.policy.json");
     let yellow = out.join("yellow.policy.json");
     let o = cli(&[
-        "eval", "--team-size", "1", "--games", "2", "--cycles", "60", "--quiet", "--out",
-        dir.path().join("eval").to_str().unwrap(), "--load-blue", blue.to_str().unwrap(),
-        "--load-yellow", yellow.to_str().unwrap(),
+        "eval",
+        "--team-size",
+        "1",
+        "--games",
+        "2",
+        "--cycles",
+        "60",
+        "--quiet",
+        "--out",
+        dir.path().join("eval").to_str().unwrap(),
+        "--load-blue",
+        blue.to_str().unwrap(),
+        "--load-yellow",
+        yellow.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     // A policy trained at 1 a side does not fit a team of 3.
     fails_with(
-        &["train", "--team-size", "3", "--games", "1", "--cycles", "10", "--quiet", "--out",
-          dir.path().join("x").to_str().unwrap(), "--load-blue", blue.to_str().unwrap()],
+        &[
+            "train",
+            "--team-size",
+            "3",
+            "--games",
+            "1",
+            "--cycles",
+            "10",
+            "--quiet",
+            "--out",
+            dir.path().join("x").to_str().unwrap(),
+            "--load-blue",
+            blue.to_str().unwrap(),
+        ],
         &["team size is 1 in the file but 3 in the config"],
     );
     // Truncated and foreign policy files.
@@ -89,27 +141,59 @@ fn train_writes_the_run_folder() {
     let cut = dir.path().join("cut.json");
     std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
     fails_with(
-        &["train", "--team-size", "1", "--out", dir.path().join("y").to_str().unwrap(),
-          "--load-blue", cut.to_str().unwrap()],
+        &[
+            "train",
+            "--team-size",
+            "1",
+            "--out",
+            dir.path().join("y").to_str().unwrap(),
+            "--load-blue",
+            cut.to_str().unwrap(),
+        ],
         &["cut.json", "truncated"],
     );
     let foreign = dir.path().join("foreign.json");
     std::fs::write(&foreign, "{\"weights\": [1, 2, 3]}").unwrap();
     fails_with(
-        &["train", "--team-size", "1", "--out", dir.path().join("z").to_str().unwrap(),
-          "--load-blue", foreign.to_str().unwrap()],
+        &[
+            "train",
+            "--team-size",
+            "1",
+            "--out",
+            dir.path().join("z").to_str().unwrap(),
+            "--load-blue",
+            foreign.to_str().unwrap(),
+        ],
         &["not an aspl-soccer policy"],
     );
-    assert!(!dir.path().join("y").exists() && !dir.path().join("z").exists(), "nothing written");
+    assert!(
+        !dir.path().join("y").exists() && !dir.path().join("z").exists(),
+        "nothing written"
+    );
 }
 
 #[test]
 fn bad_flags_are_named() {
     fails_with(&["train", "--team-size", "0"], &["--team-size", "0"]);
     fails_with(&["train", "--team-size", "40"], &["--team-size", "40"]);
-    fails_with(&["train", "--blue", "goalie"], &["goalie", "aspl, q, scripted, random"]);
-    fails_with(&["train", "--blue", "human", "--out", "/nonexistent/never"], &["human", "desktop"]);
-    fails_with(&["train", "--load-blue", "/nonexistent/p.json", "--out", "/nonexistent/never"], &["/nonexistent/p.json"]);
+    fails_with(
+        &["train", "--blue", "goalie"],
+        &["goalie", "aspl, q, scripted, random"],
+    );
+    fails_with(
+        &["train", "--blue", "human", "--out", "/nonexistent/never"],
+        &["human", "desktop"],
+    );
+    fails_with(
+        &[
+            "train",
+            "--load-blue",
+            "/nonexistent/p.json",
+            "--out",
+            "/nonexistent/never",
+        ],
+        &["/nonexistent/p.json"],
+    );
 }
 
 #[test]
@@ -119,7 +203,10 @@ fn bad_configs_are_named() {
         ("(sede: 1)", &["sede"]),
         ("(blue: (size: 0))", &["blue.size", "1 to 11"]),
         ("(yellow: (size: 12))", &["yellow.size", "1 to 11"]),
-        ("(potentials: (opponent: -2.0))", &["potentials.opponent", "[0, inf)"]),
+        (
+            "(potentials: (opponent: -2.0))",
+            &["potentials.opponent", "[0, inf)"],
+        ),
         ("(learning: (gamma: 1.5))", &["learning.gamma", "(0, 1)"]),
         ("(blue: (kind: wizard))", &["wizard"]),
         ("(learning: (alpha: 0.5)", &["invalid config"]),
@@ -129,7 +216,13 @@ fn bad_configs_are_named() {
         std::fs::write(&path, text).unwrap();
         let out = dir.path().join(format!("out{i}"));
         fails_with(
-            &["train", "--config", path.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            &[
+                "train",
+                "--config",
+                path.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
             needles,
         );
         fails_with(&["config", "--check", path.to_str().unwrap()], needles);

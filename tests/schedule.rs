@@ -42,11 +42,18 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
             // The goal step: the ball is in the pocket, the kick-off comes next step.
             assert!(ball_pos(&mut app).x > hl);
         } else if goal_step == Some(i - 1) {
-            assert!(ball_pos(&mut app).length() < 0.05, "ball back on the centre spot");
+            assert!(
+                ball_pos(&mut app).length() < 0.05,
+                "ball back on the centre spot"
+            );
             let w = app.world_mut();
             let mut robots = w.query::<(&Robot, &Transform)>();
             for (r, t) in robots.iter(w) {
-                assert!(t.translation.truncate().distance(r.home) < 0.05, "{:?} at home", r.id);
+                assert!(
+                    t.translation.truncate().distance(r.home) < 0.05,
+                    "{:?} at home",
+                    r.id
+                );
             }
         }
     }
@@ -61,16 +68,26 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
     let blue = &policies.0[0].as_ref().unwrap().tables[0];
     let yellow = &policies.0[1].as_ref().unwrap().tables[0];
     let values = |t: &aspl_soccer::logic::qlearning::QTable| -> Vec<f32> {
-        t.visited_rows().flat_map(|(_, r)| r.to_vec()).filter(|v| *v != 0.0).collect()
+        t.visited_rows()
+            .flat_map(|(_, r)| r.to_vec())
+            .filter(|v| *v != 0.0)
+            .collect()
     };
     let (b, y) = (values(blue), values(yellow));
-    assert!(!b.is_empty() && b.iter().all(|v| *v > 0.0), "blue learned +1: {b:?}");
-    assert!(!y.is_empty() && y.iter().all(|v| *v < 0.0), "yellow learned -1: {y:?}");
+    assert!(
+        !b.is_empty() && b.iter().all(|v| *v > 0.0),
+        "blue learned +1: {b:?}"
+    );
+    assert!(
+        !y.is_empty() && y.iter().all(|v| *v < 0.0),
+        "yellow learned -1: {y:?}"
+    );
 }
 
 #[test]
 fn a_game_ends_after_its_cycles_with_a_time_out_trial() {
-    let mut app = headless_app(common::config(1, TeamKind::Random, TeamKind::Random, 50, 3)).unwrap();
+    let mut app =
+        headless_app(common::config(1, TeamKind::Random, TeamKind::Random, 50, 3)).unwrap();
     let r = aspl_soccer::sim::play_game(&mut app);
     assert_eq!(r.cycles, 50);
     let state = app.world().resource::<MatchState>();
@@ -87,13 +104,24 @@ fn every_team_size_from_1_to_11_runs() {
         let mut app = headless_app(common::config(n, TeamKind::Aspl, TeamKind::Q, 20, 5)).unwrap();
         let r = aspl_soccer::sim::play_game(&mut app);
         let decisions: u64 = r.stats.teams.iter().flat_map(|t| t.levels).sum();
-        assert_eq!(decisions, 2 * n as u64 * 20, "every robot decides every cycle at {n} a side");
+        assert_eq!(
+            decisions,
+            2 * n as u64 * 20,
+            "every robot decides every cycle at {n} a side"
+        );
     }
 }
 
 #[test]
 fn robots_stay_on_the_pitch() {
-    let mut app = headless_app(common::config(5, TeamKind::Random, TeamKind::Scripted, 300, 9)).unwrap();
+    let mut app = headless_app(common::config(
+        5,
+        TeamKind::Random,
+        TeamKind::Scripted,
+        300,
+        9,
+    ))
+    .unwrap();
     let pitch = *app.world().resource::<MatchPitch>();
     for _ in 0..1800 {
         step(&mut app);

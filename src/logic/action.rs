@@ -154,7 +154,8 @@ pub fn plan(
     match level {
         Level::KickToGoal | Level::KickAway | Level::Pass => {
             if kickable(inp, p) && dir.dot(inp.ball - inp.me) > 0.0 {
-                let kick = (may_kick && strength > 0.0).then(|| dir * strength * p.kick_speed_max_mps);
+                let kick =
+                    (may_kick && strength > 0.0).then(|| dir * strength * p.kick_speed_max_mps);
                 Command {
                     drive: Vec2::ZERO,
                     kick,
@@ -219,7 +220,11 @@ mod tests {
         assert!((k.length() - p.kick_speed_max_mps).abs() < 1e-5);
         assert!(k.x > 0.99 * p.kick_speed_max_mps);
         // Only once per decision cycle.
-        assert!(plan(Level::KickToGoal, action_index(2, 4), &input(), &p, false).kick.is_none());
+        assert!(
+            plan(Level::KickToGoal, action_index(2, 4), &input(), &p, false)
+                .kick
+                .is_none()
+        );
     }
 
     #[test]
@@ -262,9 +267,15 @@ mod tests {
         inp.receiver = Some(Vec2::new(0.065, 0.8));
         // Receiver is to the left of the ball; with the ball in front the kick is sideways,
         // which is outside the front half-plane, so the robot repositions instead.
-        assert!(plan(Level::Pass, NEUTRAL_ACTION, &inp, &p, true).kick.is_none());
+        assert!(
+            plan(Level::Pass, NEUTRAL_ACTION, &inp, &p, true)
+                .kick
+                .is_none()
+        );
         inp.receiver = Some(Vec2::new(0.8, 0.3));
-        let k = plan(Level::Pass, action_index(2, 4), &inp, &p, true).kick.unwrap();
+        let k = plan(Level::Pass, action_index(2, 4), &inp, &p, true)
+            .kick
+            .unwrap();
         assert!(k.angle_to(Vec2::new(0.8 - 0.065, 0.3)).abs() < 1e-4);
     }
 }

@@ -41,7 +41,13 @@ pub const ALL_ACTIONS: usize = LEVELS * SUBSPACE;
 pub const NEUTRAL_ACTION: usize = action_index(2, 3);
 
 /// The direction offsets DP, radians.
-pub const DP: [f32; DIRECTIONS] = [-2.0 * FRAC_PI_4, -FRAC_PI_4, 0.0, FRAC_PI_4, 2.0 * FRAC_PI_4];
+pub const DP: [f32; DIRECTIONS] = [
+    -2.0 * FRAC_PI_4,
+    -FRAC_PI_4,
+    0.0,
+    FRAC_PI_4,
+    2.0 * FRAC_PI_4,
+];
 /// The forces FP as fractions of F_max (or of the maximum kick speed for kicking levels).
 pub const FP: [f32; FORCES] = [0.0, 0.25, 0.5, 0.75, 1.0];
 
@@ -340,7 +346,10 @@ mod tests {
 
     #[test]
     fn level_1_ball_near_the_opponent_goal() {
-        assert_eq!(level_at(v(0.6, 0.0), v(0.65, 0.0), &[], &[]), Level::KickToGoal);
+        assert_eq!(
+            level_at(v(0.6, 0.0), v(0.65, 0.0), &[], &[]),
+            Level::KickToGoal
+        );
     }
 
     #[test]
@@ -351,28 +360,45 @@ mod tests {
 
     #[test]
     fn level_3_free_ball_in_midfield() {
-        assert_eq!(level_at(v(0.0, 0.0), v(0.05, 0.0), &[], &[]), Level::Dribble);
+        assert_eq!(
+            level_at(v(0.0, 0.0), v(0.05, 0.0), &[], &[]),
+            Level::Dribble
+        );
     }
 
     #[test]
     fn level_4_the_nearest_teammate_goes() {
-        assert_eq!(level_at(v(0.0, 0.0), v(0.3, 0.0), &[], &[v(-0.5, 0.3)]), Level::DashToBall);
+        assert_eq!(
+            level_at(v(0.0, 0.0), v(0.3, 0.0), &[], &[v(-0.5, 0.3)]),
+            Level::DashToBall
+        );
     }
 
     #[test]
     fn level_5_avoid_when_a_nearer_mate_goes_and_an_opponent_is_close() {
-        let l = level_at(v(-0.2, -0.4), v(0.3, 0.3), &[v(-0.1, -0.4)], &[v(0.25, 0.3)]);
+        let l = level_at(
+            v(-0.2, -0.4),
+            v(0.3, 0.3),
+            &[v(-0.1, -0.4)],
+            &[v(0.25, 0.3)],
+        );
         assert_eq!(l, Level::AvoidOpponent);
     }
 
     #[test]
     fn level_6_support_run_when_the_ball_is_forward() {
-        assert_eq!(level_at(v(0.0, -0.5), v(0.5, 0.3), &[], &[v(0.45, 0.3)]), Level::DashToGoal);
+        assert_eq!(
+            level_at(v(0.0, -0.5), v(0.5, 0.3), &[], &[v(0.45, 0.3)]),
+            Level::DashToGoal
+        );
     }
 
     #[test]
     fn level_7_home_when_the_ball_is_back() {
-        assert_eq!(level_at(v(0.0, -0.5), v(-0.5, 0.3), &[], &[v(-0.45, 0.3)]), Level::Search);
+        assert_eq!(
+            level_at(v(0.0, -0.5), v(-0.5, 0.3), &[], &[v(-0.45, 0.3)]),
+            Level::Search
+        );
     }
 
     #[test]

@@ -80,7 +80,10 @@ impl std::str::FromStr for TeamKind {
             .find(|k| k.name() == s)
             .ok_or_else(|| {
                 let names: Vec<_> = TeamKind::ALL.iter().map(|k| k.name()).collect();
-                format!("unknown team kind `{s}`: expected one of {}", names.join(", "))
+                format!(
+                    "unknown team kind `{s}`: expected one of {}",
+                    names.join(", ")
+                )
             })
     }
 }
@@ -206,7 +209,14 @@ fn out_of_range(field: &str, value: impl fmt::Display, allowed: &str) -> ConfigE
 }
 
 /// Checks `lo <= x <= hi` (with exclusive ends where asked) and finiteness.
-fn check(field: &str, x: f32, lo: f32, hi: f32, lo_open: bool, hi_open: bool) -> Result<(), ConfigError> {
+fn check(
+    field: &str,
+    x: f32,
+    lo: f32,
+    hi: f32,
+    lo_open: bool,
+    hi_open: bool,
+) -> Result<(), ConfigError> {
     let ok = x.is_finite()
         && if lo_open { x > lo } else { x >= lo }
         && if hi_open { x < hi } else { x <= hi };
@@ -215,8 +225,16 @@ fn check(field: &str, x: f32, lo: f32, hi: f32, lo_open: bool, hi_open: bool) ->
     }
     let l = if lo_open { "(" } else { "[" };
     let h = if hi_open { ")" } else { "]" };
-    let hi_s = if hi.is_infinite() { "inf".to_string() } else { hi.to_string() };
-    Err(out_of_range(field, x, &format!("must be in {l}{lo}, {hi_s}{h}")))
+    let hi_s = if hi.is_infinite() {
+        "inf".to_string()
+    } else {
+        hi.to_string()
+    };
+    Err(out_of_range(
+        field,
+        x,
+        &format!("must be in {l}{lo}, {hi_s}{h}"),
+    ))
 }
 
 fn non_negative(field: &str, x: f32) -> Result<(), ConfigError> {
@@ -295,13 +313,28 @@ impl SimConfig {
         {
             check("pitch.length_m", length_m, 0.5, 20.0, false, false)?;
             check("pitch.width_m", width_m, 0.5, 20.0, false, false)?;
-            check("pitch.goal_width_m", goal_width_m, 0.1, width_m - 0.2, false, false)?;
+            check(
+                "pitch.goal_width_m",
+                goal_width_m,
+                0.1,
+                width_m - 0.2,
+                false,
+                false,
+            )?;
         }
         if !(1..=1_000_000).contains(&self.cycles_per_game) {
-            return Err(out_of_range("cycles_per_game", self.cycles_per_game, "must be 1 to 1000000"));
+            return Err(out_of_range(
+                "cycles_per_game",
+                self.cycles_per_game,
+                "must be 1 to 1000000",
+            ));
         }
         if !(1..=120).contains(&self.steps_per_cycle) {
-            return Err(out_of_range("steps_per_cycle", self.steps_per_cycle, "must be 1 to 120"));
+            return Err(out_of_range(
+                "steps_per_cycle",
+                self.steps_per_cycle,
+                "must be 1 to 120",
+            ));
         }
         check("physics_hz", self.physics_hz, 10.0, 1000.0, false, false)?;
         if let Some(v) = self.view_range_m {
@@ -311,9 +344,23 @@ impl SimConfig {
         positive("robot.force_max_n", r.force_max_n)?;
         positive("robot.linear_damping", r.linear_damping)?;
         non_negative("robot.kick_speed_max_mps", r.kick_speed_max_mps)?;
-        check("robot.kick_speed_max_mps", r.kick_speed_max_mps, 0.0, 6.0, false, false)?;
+        check(
+            "robot.kick_speed_max_mps",
+            r.kick_speed_max_mps,
+            0.0,
+            6.0,
+            false,
+            false,
+        )?;
         non_negative("robot.kick_margin_m", r.kick_margin_m)?;
-        check("robot.kick_cone_deg", r.kick_cone_deg, 0.0, 180.0, false, false)?;
+        check(
+            "robot.kick_cone_deg",
+            r.kick_cone_deg,
+            0.0,
+            180.0,
+            false,
+            false,
+        )?;
         positive("robot.turn_rate_max", r.turn_rate_max)?;
         non_negative("robot.ball_damping", r.ball_damping)?;
         let w = &self.potentials;
@@ -327,12 +374,22 @@ impl SimConfig {
         non_negative("rule.thresholds.shoot_ar_g", th.shoot_ar_g)?;
         non_negative("rule.thresholds.press_rp_q", th.press_rp_q)?;
         non_negative("rule.thresholds.avoid_rp_q", th.avoid_rp_q)?;
-        check("rule.thresholds.defensive_zone", th.defensive_zone, 0.0, 1.0, false, false)?;
+        check(
+            "rule.thresholds.defensive_zone",
+            th.defensive_zone,
+            0.0,
+            1.0,
+            false,
+            false,
+        )?;
         non_negative("rule.thresholds.pass_margin", th.pass_margin)?;
         let s = &self.state;
         for (name, edges) in [
             ("state.ball_distance_edges_m", &s.ball_distance_edges_m),
-            ("state.opponent_distance_edges_m", &s.opponent_distance_edges_m),
+            (
+                "state.opponent_distance_edges_m",
+                &s.opponent_distance_edges_m,
+            ),
         ] {
             let ascending = edges.windows(2).all(|p| p[0] < p[1]);
             if edges.len() > 16 || !ascending || edges.iter().any(|e| !e.is_finite() || *e <= 0.0) {
@@ -365,12 +422,27 @@ impl SimConfig {
         check("learning.gamma", l.gamma, 0.0, 1.0, true, true)?;
         check("learning.lambda", l.lambda, 0.0, 1.0, false, false)?;
         if !(1..=100_000).contains(&l.h_max) {
-            return Err(out_of_range("learning.h_max", l.h_max, "must be 1 to 100000"));
+            return Err(out_of_range(
+                "learning.h_max",
+                l.h_max,
+                "must be 1 to 100000",
+            ));
         }
-        check("learning.beta_start", l.beta_start, 0.0, 1.0e4, false, false)?;
+        check(
+            "learning.beta_start",
+            l.beta_start,
+            0.0,
+            1.0e4,
+            false,
+            false,
+        )?;
         check("learning.beta_end", l.beta_end, 0.0, 1.0e4, false, false)?;
         if l.phase_games == 0 {
-            return Err(out_of_range("learning.phase_games", 0, "must be at least 1"));
+            return Err(out_of_range(
+                "learning.phase_games",
+                0,
+                "must be at least 1",
+            ));
         }
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         Ok(())
@@ -414,7 +486,10 @@ mod tests {
         let e = err("(yellow: (size: 12))");
         assert!(e.contains("yellow.size") && e.contains("1 to 11"), "{e}");
         let e = err("(potentials: (ball: -1.0))");
-        assert!(e.contains("potentials.ball") && e.contains("[0, inf)"), "{e}");
+        assert!(
+            e.contains("potentials.ball") && e.contains("[0, inf)"),
+            "{e}"
+        );
         let e = err("(learning: (gamma: 1.0))");
         assert!(e.contains("learning.gamma") && e.contains("(0, 1)"), "{e}");
         let e = err("(learning: (gamma: 0.0))");
@@ -433,7 +508,12 @@ mod tests {
         assert!(e.contains("goalie"), "{e}");
         let e = err("(learning: (gama: 0.5))");
         assert!(e.contains("gama"), "{e}");
-        assert!("wizard".parse::<TeamKind>().unwrap_err().contains("aspl, q, scripted, random"));
+        assert!(
+            "wizard"
+                .parse::<TeamKind>()
+                .unwrap_err()
+                .contains("aspl, q, scripted, random")
+        );
     }
 
     #[test]

@@ -254,7 +254,12 @@ impl Pitch {
             out.push(cuboid(sx * (hl + gd + t / 2.0), 0.0, t / 2.0, gw + t));
             for sy in [-1.0f32, 1.0] {
                 out.push(cuboid(sx * (hl + t / 2.0), sy * (gw + half), t / 2.0, half));
-                out.push(cuboid(sx * (hl + gd / 2.0), sy * (gw + t / 2.0), gd / 2.0, t / 2.0));
+                out.push(cuboid(
+                    sx * (hl + gd / 2.0),
+                    sy * (gw + t / 2.0),
+                    gd / 2.0,
+                    t / 2.0,
+                ));
                 let corner = Vec2::new(sx * hl, sy * hw);
                 out.push(WallShape::Triangle([
                     corner,

@@ -52,7 +52,11 @@ impl TeamPolicy {
 
     /// Rows per state: 8 for ASPL (one per level), 1 for pure Q.
     pub fn rows_per_state(&self) -> usize {
-        if self.kind == TeamKind::Aspl { LEVELS } else { 1 }
+        if self.kind == TeamKind::Aspl {
+            LEVELS
+        } else {
+            1
+        }
     }
 
     /// Distinct states visited, summed over the team's tables.
@@ -76,7 +80,11 @@ impl TeamPolicy {
             format: POLICY_FORMAT.to_string(),
             version: POLICY_VERSION,
             kind: self.kind,
-            team_size: if self.kind == TeamKind::Aspl { self.tables.len() } else { 0 },
+            team_size: if self.kind == TeamKind::Aspl {
+                self.tables.len()
+            } else {
+                0
+            },
             states: self.states,
             rows_per_state: self.rows_per_state(),
             actions: self.tables.first().map_or(0, QTable::width),
@@ -85,7 +93,11 @@ impl TeamPolicy {
             tables: self
                 .tables
                 .iter()
-                .map(|t| t.visited_rows().map(|(r, v)| (r as u32, v.to_vec())).collect())
+                .map(|t| {
+                    t.visited_rows()
+                        .map(|(r, v)| (r as u32, v.to_vec(), t.counts(r).to_vec()))
+                        .collect()
+                })
                 .collect(),
         };
         serde_json::to_string(&file).expect("a policy always serializes")
@@ -116,10 +128,18 @@ impl TeamPolicy {
             config,
         };
         if file.kind != kind {
-            return Err(mismatch("team kind", file.kind.to_string(), kind.to_string()));
+            return Err(mismatch(
+                "team kind",
+                file.kind.to_string(),
+                kind.to_string(),
+            ));
         }
         if kind == TeamKind::Aspl && file.team_size != team_size {
-            return Err(mismatch("team size", file.team_size.to_string(), team_size.to_string()));
+            return Err(mismatch(
+                "team size",
+                file.team_size.to_string(),
+                team_size.to_string(),
+            ));
         }
         if file.encoding != *encoding {
             return Err(mismatch(
@@ -130,21 +150,37 @@ impl TeamPolicy {
         }
         let mut policy = TeamPolicy::new(kind, team_size, encoding.states())
             .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
-        let expected = (policy.rows_per_state(), policy.tables[0].width(), policy.tables.len());
+        let expected = (
+            policy.rows_per_state(),
+            policy.tables[0].width(),
+            policy.tables.len(),
+        );
         if file.states != policy.states {
-            return Err(mismatch("states", file.states.to_string(), policy.states.to_string()));
+            return Err(mismatch(
+                "states",
+                file.states.to_string(),
+                policy.states.to_string(),
+            ));
         }
         if (file.rows_per_state, file.actions, file.tables.len()) != expected {
             return Err(mismatch(
                 "table dimensions (rows per state, actions, tables)",
-                format!("({}, {}, {})", file.rows_per_state, file.actions, file.tables.len()),
+                format!(
+                    "({}, {}, {})",
+                    file.rows_per_state,
+                    file.actions,
+                    file.tables.len()
+                ),
                 format!("{expected:?}"),
             ));
         }
         for (ti, (table, rows)) in policy.tables.iter_mut().zip(&file.tables).enumerate() {
-            for (r, values) in rows {
+            for (r, values, counts) in rows {
                 let r = *r as usize;
-                if r >= table.rows() || values.len() != table.width() {
+                if r >= table.rows()
+                    || values.len() != table.width()
+                    || counts.len() != table.width()
+                {
                     return Err(PolicyError::Malformed(format!(
                         "table {ti}: row {r} with {} values does not fit {} rows of {}",
                         values.len(),
@@ -153,9 +189,11 @@ impl TeamPolicy {
                     )));
                 }
                 if values.iter().any(|v| !v.is_finite()) {
-                    return Err(PolicyError::Malformed(format!("table {ti}: row {r} is not finite")));
+                    return Err(PolicyError::Malformed(format!(
+                        "table {ti}: row {r} is not finite"
+                    )));
                 }
-                table.set_row(r, values);
+                table.set_row(r, values, counts);
             }
         }
         policy.games_trained = file.games_trained;
@@ -176,8 +214,8 @@ struct PolicyFile {
     actions: usize,
     games_trained: u64,
     encoding: StateEncoding,
-    /// Per table, the visited rows as `[row, [q...]]`, ascending.
-    tables: Vec<Vec<(u32, Vec<f32>)>>,
+    /// Per table, the visited rows as `[row, [q...], [updates...]]`, ascending.
+    tables: Vec<Vec<(u32, Vec<f32>, Vec<u32>)>>,
 }
 
 /// Why a policy file was refused.
@@ -196,7 +234,9 @@ pub enum PolicyError {
     #[error("policy file is malformed: {0}")]
     Malformed(String),
     /// Trained with other dimensions than the config asks for.
-    #[error("policy does not match the config: {what} is {file} in the file but {config} in the config")]
+    #[error(
+        "policy does not match the config: {what} is {file} in the file but {config} in the config"
+    )]
     Mismatch {
         /// What differs.
         what: String,
@@ -244,7 +284,10 @@ mod tests {
             Err(PolicyError::Foreign)
         );
         let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc).unwrap_err();
-        assert!(e.to_string().contains("team size is 3 in the file but 5"), "{e}");
+        assert!(
+            e.to_string().contains("team size is 3 in the file but 5"),
+            "{e}"
+        );
         let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc).unwrap_err();
         assert!(e.to_string().contains("team kind"), "{e}");
         let other = StateEncoding {

@@ -35,7 +35,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LearnConfig {
-    /// α, the learning rate in (0, 1]; 1 is the paper's plain assignment.
+    /// α, the learning rate in (0, 1]; 1 is the paper's plain assignment. An entry's first
+    /// updates use `1/n` while that is larger (see [`QTable`]).
     pub alpha: f32,
     /// γ, the discount factor per decision cycle, in (0, 1).
     pub gamma: f32,
@@ -75,11 +76,20 @@ pub fn beta_at(cfg: &LearnConfig, done: u32, total: u32) -> f32 {
     cfg.beta_start + (cfg.beta_end - cfg.beta_start) * t
 }
 
-/// A dense table of Q-values, `rows × width`, all starting at 0.
+/// A dense table of Q-values, `rows × width`, all starting at 0, with the number of updates
+/// each entry has had.
+///
+/// The step size of an update is `max(α, 1/n)` for the entry's n-th update: the first
+/// updates average the returns seen so far, later ones move by α. Without this warm-up a
+/// zero-initialised table with a small α ranks actions by how *often* they were tried (an
+/// entry updated n times towards the same return G holds `(1 − (1 − α)^n)·G`), which the
+/// Boltzmann choice then reinforces; with it, an entry tried once already holds its return.
+/// α = 1 is unaffected (the paper's plain assignment).
 #[derive(Clone, Debug, PartialEq)]
 pub struct QTable {
     width: usize,
     values: Vec<f32>,
+    counts: Vec<u32>,
     visited: Vec<bool>,
 }
 
@@ -89,6 +99,7 @@ impl QTable {
         QTable {
             width,
             values: vec![0.0; rows * width],
+            counts: vec![0; rows * width],
             visited: vec![false; rows],
         }
     }
@@ -113,21 +124,33 @@ impl QTable {
         self.visited[r]
     }
 
-    /// Sets a whole row and marks it visited (used when loading a policy).
-    pub fn set_row(&mut self, r: usize, values: &[f32]) {
+    /// How many updates each action of row `r` has had.
+    pub fn counts(&self, r: usize) -> &[u32] {
+        &self.counts[r * self.width..(r + 1) * self.width]
+    }
+
+    /// Sets a whole row with its update counts and marks it visited (loading a policy).
+    pub fn set_row(&mut self, r: usize, values: &[f32], counts: &[u32]) {
         self.values[r * self.width..(r + 1) * self.width].copy_from_slice(values);
+        self.counts[r * self.width..(r + 1) * self.width].copy_from_slice(counts);
         self.visited[r] = true;
     }
 
     /// `v(i) = max_k Q(i, u_k)` over row `r`.
     pub fn max(&self, r: usize) -> f32 {
-        self.row(r).iter().copied().fold(f32::NEG_INFINITY, f32::max)
+        self.row(r)
+            .iter()
+            .copied()
+            .fold(f32::NEG_INFINITY, f32::max)
     }
 
-    /// Moves `Q(r, a)` towards `target` by α and marks the row visited.
+    /// Moves `Q(r, a)` towards `target` by `max(α, 1/n)` and marks the row visited.
     pub fn update(&mut self, r: usize, a: usize, target: f32, alpha: f32) {
-        let q = &mut self.values[r * self.width + a];
-        *q += alpha * (target - *q);
+        let i = r * self.width + a;
+        self.counts[i] = self.counts[i].saturating_add(1);
+        let step = alpha.max(1.0 / self.counts[i] as f32);
+        let q = &mut self.values[i];
+        *q += step * (target - *q);
         self.visited[r] = true;
     }
 
@@ -269,6 +292,26 @@ pub fn greedy(q: &[f32]) -> usize {
     best
 }
 
+/// The greedy action among the actions that have been tried (`counts > 0`), ties to the
+/// lowest index; `default` (if given) competes with its own value even when untried, and wins
+/// ties. `None` when nothing was tried and there is no default.
+///
+/// A plain argmax over a partly-explored row is not a policy: untried actions sit at 0, so a
+/// row whose tried actions all returned ≤ 0 (a conceded goal, or time running out) would pick
+/// action 0 (offset −π/2, force 0), and the robot would stand still.
+pub fn greedy_tried(q: &[f32], counts: &[u32], default: Option<usize>) -> Option<usize> {
+    let mut best = default;
+    for (i, (&x, &n)) in q.iter().zip(counts).enumerate() {
+        if n == 0 || Some(i) == default {
+            continue;
+        }
+        if best.is_none_or(|b| x.total_cmp(&q[b]).is_gt()) {
+            best = Some(i);
+        }
+    }
+    best
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -282,7 +325,10 @@ mod tests {
         // Four entries in four different rows, stored v = 0.5, 0.2, -0.4, 0.1 (oldest first).
         let mut t = QTable::new(4, 3);
         let mut h = History::new(100);
-        for (row, (action, v)) in [(0, 0.5), (2, 0.2), (1, -0.4), (0, 0.1)].into_iter().enumerate() {
+        for (row, (action, v)) in [(0, 0.5), (2, 0.2), (1, -0.4), (0, 0.1)]
+            .into_iter()
+            .enumerate()
+        {
             h.push(HistoryEntry {
                 row: row as u32,
                 action,
@@ -300,12 +346,23 @@ mod tests {
         assert!(close(t.row(1)[2], 0.45936));
         assert!(close(t.row(0)[0], 0.3667392));
         assert!(t.is_visited(0) && t.is_visited(3));
-        // With alpha 0.5 a second identical backup moves half the remaining way.
+        // With alpha 0.25: the first update takes the return (step 1/1), the second averages
+        // (step 1/2), from the fifth on the step is alpha.
         let mut t2 = QTable::new(4, 3);
-        backup(&mut t2, &h, 1.0, 0.5, gamma, lambda);
-        assert!(close(t2.row(3)[0], 0.5));
-        backup(&mut t2, &h, 1.0, 0.5, gamma, lambda);
-        assert!(close(t2.row(3)[0], 0.75));
+        backup(&mut t2, &h, 1.0, 0.25, gamma, lambda);
+        assert!(close(t2.row(3)[0], 1.0));
+        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda);
+        assert!(close(t2.row(3)[0], 0.0));
+        for _ in 0..2 {
+            backup(&mut t2, &h, 1.0, 0.25, gamma, lambda);
+        }
+        assert!(close(t2.row(3)[0], 0.5), "mean of +1, -1, +1, +1");
+        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda);
+        assert!(
+            close(t2.row(3)[0], 0.125),
+            "fifth update: 0.5 + 0.25 (-1 - 0.5)"
+        );
+        assert_eq!(t2.counts(3)[0], 5);
         // Untouched entries stay zero.
         assert_eq!(t.row(0)[1], 0.0);
     }
@@ -314,8 +371,16 @@ mod tests {
     fn negative_reward_propagates_back() {
         let mut t = QTable::new(2, 1);
         let mut h = History::new(10);
-        h.push(HistoryEntry { row: 0, action: 0, v: 0.0 });
-        h.push(HistoryEntry { row: 1, action: 0, v: 0.0 });
+        h.push(HistoryEntry {
+            row: 0,
+            action: 0,
+            v: 0.0,
+        });
+        h.push(HistoryEntry {
+            row: 1,
+            action: 0,
+            v: 0.0,
+        });
         backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0);
         assert!(close(t.row(1)[0], -1.0));
         assert!(close(t.row(0)[0], -0.5));
@@ -325,7 +390,11 @@ mod tests {
     fn history_keeps_the_newest_h_max() {
         let mut h = History::new(3);
         for i in 0..5 {
-            h.push(HistoryEntry { row: i, action: 0, v: 0.0 });
+            h.push(HistoryEntry {
+                row: i,
+                action: 0,
+                v: 0.0,
+            });
         }
         let rows: Vec<u32> = h.entries().map(|e| e.row).collect();
         assert_eq!(rows, vec![2, 3, 4]);
@@ -362,6 +431,28 @@ mod tests {
         boltzmann_probs(&[0.2, 0.5, 0.1], 7.0, &mut p);
         assert!(close(p.iter().sum::<f32>(), 1.0));
         assert!(p[1] > p[0] && p[0] > p[2]);
+    }
+
+    #[test]
+    fn greedy_ignores_untried_actions_and_prefers_the_default() {
+        let q = [0.0, -0.5, -0.2, 0.0];
+        let n = [0, 3, 1, 0];
+        assert_eq!(greedy_tried(&q, &n, None), Some(2));
+        // The untried default (value 0) beats tried actions that lost.
+        assert_eq!(greedy_tried(&q, &n, Some(3)), Some(3));
+        let q = [0.0, 0.4, 0.4, 0.4];
+        assert_eq!(
+            greedy_tried(&q, &[0, 1, 1, 1], Some(2)),
+            Some(2),
+            "default wins ties"
+        );
+        let q = [0.0, 0.4, 0.3, 0.1];
+        assert_eq!(
+            greedy_tried(&q, &[0, 1, 1, 0], Some(3)),
+            Some(1),
+            "a better tried action wins"
+        );
+        assert_eq!(greedy_tried(&q, &[0; 4], None), None);
     }
 
     #[test]

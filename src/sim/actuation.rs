@@ -7,8 +7,8 @@ use bevy_rapier2d::prelude::*;
 use super::referee::register_touch;
 use super::sensing::pose;
 use super::{
-    Ball, BallTracker, ChosenAction, GameStats, HumanCommand, MatchConfig, MatchPitch,
-    MatchState, PendingKick, PotentialField, Robot, SimSystems, StepEvents,
+    Ball, BallTracker, ChosenAction, GameStats, HumanCommand, MatchConfig, MatchPitch, MatchState,
+    PendingKick, PotentialField, Robot, SimSystems, StepEvents,
 };
 use crate::logic::action::{ActionInput, Command, heading_vec, kickable, plan};
 use crate::logic::aspl::Level;
@@ -46,7 +46,11 @@ fn apply_actions(
     mut positions: Local<Vec<(RobotId, Vec2)>>,
 ) {
     positions.clear();
-    positions.extend(robots.iter().map(|(r, t, ..)| (r.id, t.translation.truncate())));
+    positions.extend(
+        robots
+            .iter()
+            .map(|(r, t, ..)| (r.id, t.translation.truncate())),
+    );
     let ball_pos = ball.0.translation.truncate();
     let p = &config.robot;
     for (robot, t, field, human, mut chosen, mut force, mut vel) in &mut robots {
@@ -84,7 +88,13 @@ fn apply_actions(
             ball.1.linear = v;
             chosen.kicked = true;
             events.kicks.push((id, chosen.level, v));
-            register_touch(&mut tracker, &mut stats, id, state.step, config.steps_per_cycle);
+            register_touch(
+                &mut tracker,
+                &mut stats,
+                id,
+                state.step,
+                config.steps_per_cycle,
+            );
             let team = &mut stats.teams[id.team.index()];
             match chosen.level {
                 Level::KickToGoal => team.shots += 1,

@@ -5,21 +5,23 @@ use bevy::prelude::*;
 use rand::RngExt;
 
 use super::{
-    AsplLevel, ChosenAction, GameStats, LearnControl, Learner, MatchConfig, MatchPitch,
-    MatchState, Perception, Policies, PotentialField, Robot, RobotRng, SimSystems,
+    AsplLevel, ChosenAction, GameStats, LearnControl, Learner, MatchConfig, MatchPitch, MatchState,
+    Perception, Policies, PotentialField, Robot, RobotRng, SimSystems,
 };
 use crate::logic::aspl::{
-    ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context,
-    select_level,
+    ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context, select_level,
 };
 use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
-use crate::logic::qlearning::{HistoryEntry, beta_at, boltzmann_sample, greedy};
+use crate::logic::qlearning::{HistoryEntry, beta_at, boltzmann_sample, greedy_tried};
 
 pub(super) fn plugin(app: &mut App) {
     // Each step feeds the next: potentials need the perception, the level needs the
     // potentials, the choice needs the level.
-    app.add_systems(FixedUpdate, update_potentials.in_set(SimSystems::Potentials));
+    app.add_systems(
+        FixedUpdate,
+        update_potentials.in_set(SimSystems::Potentials),
+    );
     app.add_systems(FixedUpdate, select_levels.in_set(SimSystems::Level));
     app.add_systems(FixedUpdate, choose_actions.in_set(SimSystems::Choose));
 }
@@ -36,7 +38,10 @@ fn update_potentials(
     }
 }
 
-fn select_levels(config: Res<MatchConfig>, mut robots: Query<(&Robot, &PotentialField, &mut AsplLevel)>) {
+fn select_levels(
+    config: Res<MatchConfig>,
+    mut robots: Query<(&Robot, &PotentialField, &mut AsplLevel)>,
+) {
     for (robot, field, mut level) in &mut robots {
         // Only ASPL robots use ε; the others get their level from the action they choose.
         if config.team(robot.id.team).kind == TeamKind::Aspl {
@@ -81,10 +86,10 @@ fn choose_actions(
                         v: table.max(row),
                     });
                     a
-                } else if table.is_visited(row) {
-                    greedy(table.row(row))
                 } else {
-                    NEUTRAL_ACTION
+                    // Unseen states and actions fall back to the level's neutral parameters.
+                    greedy_tried(table.row(row), table.counts(row), Some(NEUTRAL_ACTION))
+                        .unwrap_or(NEUTRAL_ACTION)
                 };
                 (level.0, a)
             }
@@ -100,10 +105,10 @@ fn choose_actions(
                         v: table.max(row),
                     });
                     u
-                } else if table.is_visited(row) {
-                    greedy(table.row(row))
                 } else {
-                    rng.random_range(0..ALL_ACTIONS)
+                    // Unseen states pick uniformly at random (SPEC 6).
+                    greedy_tried(table.row(row), table.counts(row), None)
+                        .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS))
                 };
                 (Level::from_index(u / SUBSPACE), u % SUBSPACE)
             }

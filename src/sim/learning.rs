@@ -14,7 +14,9 @@ pub(super) fn plugin(app: &mut App) {
     // The game is logged after the last backup, so its report counts the final states.
     app.add_systems(
         FixedUpdate,
-        (learn_at_trial_end, log_finished_game).chain().in_set(SimSystems::Learn),
+        (learn_at_trial_end, log_finished_game)
+            .chain()
+            .in_set(SimSystems::Learn),
     );
 }
 
@@ -33,12 +35,22 @@ fn learn_at_trial_end(
     order.extend(robots.iter().map(|(e, r, _)| (r.id, e)));
     order.sort();
     for &(id, entity) in order.iter() {
-        let Ok((_, _, mut learner)) = robots.get_mut(entity) else { continue };
-        if learner.learning && control.learning[id.team.index()]
+        let Ok((_, _, mut learner)) = robots.get_mut(entity) else {
+            continue;
+        };
+        if learner.learning
+            && control.learning[id.team.index()]
             && let Some(policy) = policies.0[id.team.index()].as_mut()
         {
             let t = policy.table_for(id.number);
-            backup(&mut policy.tables[t], &learner.history, end.reward(id.team), l.alpha, l.gamma, l.lambda);
+            backup(
+                &mut policy.tables[t],
+                &learner.history,
+                end.reward(id.team),
+                l.alpha,
+                l.gamma,
+                l.lambda,
+            );
         }
         learner.history.clear();
     }

@@ -115,7 +115,11 @@ pub fn headless_app(config: SimConfig) -> Result<App, ConfigError> {
     app.add_plugins((MinimalPlugins, TransformPlugin, SimPlugin { config }));
     // The fixed loop is never driven by wall-clock time here: `step` runs it directly.
     app.insert_resource(TimeUpdateStrategy::ManualDuration(Duration::ZERO));
-    let fixed: Vec<_> = app.world().resource::<FixedMainScheduleOrder>().labels.clone();
+    let fixed: Vec<_> = app
+        .world()
+        .resource::<FixedMainScheduleOrder>()
+        .labels
+        .clone();
     let main = [
         Main.intern(),
         First.intern(),

@@ -20,7 +20,9 @@ pub(super) fn plugin(app: &mut App) {
     // Contacts before goals: a touch in the same step as a goal still counts.
     app.add_systems(
         FixedUpdate,
-        (read_contacts, call_the_game).chain().in_set(SimSystems::Referee),
+        (read_contacts, call_the_game)
+            .chain()
+            .in_set(SimSystems::Referee),
     );
 }
 
@@ -50,7 +52,13 @@ pub(super) fn register_touch(
 
 /// Which robots learn in game `game` (SPEC 6): an ASPL team's robots take turns, one per
 /// phase of `phase_games` games, round robin; a pure-Q team learns all at once.
-pub fn learns_in_game(kind: TeamKind, number: u8, team_size: usize, game: u32, phase_games: u32) -> bool {
+pub fn learns_in_game(
+    kind: TeamKind,
+    number: u8,
+    team_size: usize,
+    game: u32,
+    phase_games: u32,
+) -> bool {
     match kind {
         TeamKind::Aspl => {
             let turn = (game / phase_games.max(1)) as usize % team_size.max(1);
@@ -101,7 +109,13 @@ fn apply_control(
             let team = config.team(robot.id.team);
             learner.history.clear();
             learner.learning = learn.learning[robot.id.team.index()]
-                && learns_in_game(team.kind, robot.id.number, team.size, game, config.learning.phase_games);
+                && learns_in_game(
+                    team.kind,
+                    robot.id.number,
+                    team.size,
+                    game,
+                    config.learning.phase_games,
+                );
         }
         control.new_game = false;
         control.kick_off = true;
@@ -124,7 +138,7 @@ fn apply_control(
         tracker.pending = None;
         tracker.cycles_untouched = 0;
     }
-    state.decision_step = state.step % u64::from(config.steps_per_cycle) == 0;
+    state.decision_step = state.step.is_multiple_of(u64::from(config.steps_per_cycle));
 }
 
 /// Puts the ball at `at`, at rest.
@@ -146,7 +160,9 @@ fn read_contacts(
     // Drained here rather than read: the headless loop never runs Bevy's message update, and
     // the contacts of a step are only ever needed in that step.
     for ev in contacts.drain() {
-        let CollisionEvent::Started(a, b, _) = ev else { continue };
+        let CollisionEvent::Started(a, b, _) = ev else {
+            continue;
+        };
         match (robots.get(a), robots.get(b)) {
             (Ok((ra, ta)), Ok((rb, tb))) => {
                 stats.collisions_all += 1;
@@ -158,10 +174,22 @@ fn read_contacts(
                     .push((ta.translation.truncate() + tb.translation.truncate()) / 2.0);
             }
             (Ok((r, _)), Err(_)) if balls.contains(b) => {
-                register_touch(&mut tracker, &mut stats, r.id, state.step, config.steps_per_cycle);
+                register_touch(
+                    &mut tracker,
+                    &mut stats,
+                    r.id,
+                    state.step,
+                    config.steps_per_cycle,
+                );
             }
             (Err(_), Ok((r, _))) if balls.contains(a) => {
-                register_touch(&mut tracker, &mut stats, r.id, state.step, config.steps_per_cycle);
+                register_touch(
+                    &mut tracker,
+                    &mut stats,
+                    r.id,
+                    state.step,
+                    config.steps_per_cycle,
+                );
             }
             _ => {}
         }
@@ -207,7 +235,7 @@ fn call_the_game(
         }
     }
     state.step += 1;
-    if state.step % u64::from(config.steps_per_cycle) != 0 {
+    if !state.step.is_multiple_of(u64::from(config.steps_per_cycle)) {
         return;
     }
     state.cycle += 1;
@@ -261,16 +289,33 @@ mod tests {
     fn pass_resolves_at_the_next_toucher() {
         let mut tr = BallTracker::default();
         let mut st = GameStats::default();
-        let a = RobotId { team: Team::Blue, number: 1 };
-        let b = RobotId { team: Team::Blue, number: 2 };
-        let c = RobotId { team: Team::Yellow, number: 1 };
-        tr.pending = Some(super::super::PendingKick { by: a, pass: true, step: 10 });
+        let a = RobotId {
+            team: Team::Blue,
+            number: 1,
+        };
+        let b = RobotId {
+            team: Team::Blue,
+            number: 2,
+        };
+        let c = RobotId {
+            team: Team::Yellow,
+            number: 1,
+        };
+        tr.pending = Some(super::super::PendingKick {
+            by: a,
+            pass: true,
+            step: 10,
+        });
         register_touch(&mut tr, &mut st, a, 12, 6); // the kicker still in contact: ignored
         assert!(tr.pending.is_some());
         register_touch(&mut tr, &mut st, b, 30, 6);
         assert_eq!(st.teams[0].passes_completed, 1);
         assert!(tr.pending.is_none());
-        tr.pending = Some(super::super::PendingKick { by: a, pass: true, step: 40 });
+        tr.pending = Some(super::super::PendingKick {
+            by: a,
+            pass: true,
+            step: 40,
+        });
         register_touch(&mut tr, &mut st, c, 50, 6);
         assert_eq!(st.teams[0].passes_completed, 1);
         assert!(tr.pending.is_none());

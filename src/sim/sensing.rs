@@ -25,7 +25,11 @@ fn update_perception(
     mut snapshot: Local<Vec<(RobotId, Vec2)>>,
 ) {
     snapshot.clear();
-    snapshot.extend(robots.iter().map(|(r, t, _)| (r.id, t.translation.truncate())));
+    snapshot.extend(
+        robots
+            .iter()
+            .map(|(r, t, _)| (r.id, t.translation.truncate())),
+    );
     // Canonical order, so every list below is sorted by team and shirt number.
     snapshot.sort_by_key(|(id, _)| *id);
     let ball = ball.translation.truncate();

@@ -7,9 +7,9 @@ use rand::SeedableRng;
 use rand::rngs::ChaCha8Rng;
 
 use super::{
-    Ball, BallTracker, ChosenAction, GameLog, GameStats, HumanCommand, LearnControl, Learner,
-    MatchConfig, MatchPitch, MatchState, Perception, Policies, PotentialField, Robot, RobotRng,
-    SimControl, StepEvents, Wall, AsplLevel,
+    AsplLevel, Ball, BallTracker, ChosenAction, GameLog, GameStats, HumanCommand, LearnControl,
+    Learner, MatchConfig, MatchPitch, MatchState, Perception, Policies, PotentialField, Robot,
+    RobotRng, SimControl, StepEvents, Wall,
 };
 use crate::logic::config::SimConfig;
 use crate::logic::pitch::*;
@@ -103,14 +103,26 @@ pub(super) fn lineup(config: &SimConfig, pitch: &Pitch) -> Vec<(RobotId, Vec2)> 
 
 /// The heading of a robot at kick-off: facing the opponent goal.
 pub(super) fn kickoff_heading(team: Team) -> f32 {
-    if team == Team::Blue { 0.0 } else { std::f32::consts::PI }
+    if team == Team::Blue {
+        0.0
+    } else {
+        std::f32::consts::PI
+    }
 }
 
 fn spawn_robots(mut commands: Commands, config: Res<MatchConfig>, pitch: Res<MatchPitch>) {
     let h_max = config.learning.h_max;
     for (id, home) in lineup(&config, &pitch) {
         commands.spawn((
-            Name::new(format!("{} {}", if id.team == Team::Blue { "Blue" } else { "Yellow" }, id.number)),
+            Name::new(format!(
+                "{} {}",
+                if id.team == Team::Blue {
+                    "Blue"
+                } else {
+                    "Yellow"
+                },
+                id.number
+            )),
             Robot { id, home },
             (
                 Perception::default(),
