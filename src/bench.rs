@@ -82,8 +82,7 @@ pub fn floor_cycles_per_second(team_size: usize, cycles: u32) -> f64 {
     let (ball, _) = world.insert(
         RigidBodyBuilder::dynamic()
             .linear_damping(c.robot.ball_damping)
-            .angular_damping(BALL_ANGULAR_DAMPING)
-            .ccd_enabled(true),
+            .angular_damping(BALL_ANGULAR_DAMPING),
         ColliderBuilder::ball(BALL_RADIUS_M)
             .mass(BALL_MASS_KG)
             .restitution(BALL_RESTITUTION)

@@ -32,7 +32,9 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
     }
     let mut trial_ends = Vec::new();
     let mut goal_step = None;
-    for i in 0..120 {
+    // Until shortly after the kick-off: long enough to see a second goal if the referee
+    // counted one ball twice, too short for a robot to score again from its home position.
+    for i in 0..40 {
         step(&mut app);
         if let Some(end) = app.world().resource::<StepEvents>().trial_end {
             trial_ends.push(end);
@@ -131,4 +133,48 @@ fn robots_stay_on_the_pitch() {
             assert!(!pitch.is_escaped(t.translation.truncate()));
         }
     }
+}
+
+#[test]
+fn the_simulation_lives_in_fixed_update_only() {
+    use bevy::app::{FixedFirst, FixedLast, FixedPostUpdate, FixedPreUpdate};
+    use bevy::ecs::schedule::ScheduleLabel;
+    let mut app = headless_app(common::config(2, TeamKind::Aspl, TeamKind::Q, 30, 4)).unwrap();
+    let schedules = app.world_mut().resource_mut::<Schedules>();
+    // bevy_time's one system in FixedPostUpdate only flags that messages may be updated in
+    // `First`, which the headless loop never runs; everything else must be in FixedUpdate.
+    for (label, allowed) in [
+        (FixedFirst.intern(), 0),
+        (FixedPreUpdate.intern(), 0),
+        (FixedPostUpdate.intern(), 1),
+        (FixedLast.intern(), 0),
+    ] {
+        let n = schedules.get(label).map_or(0, |s| s.systems_len());
+        assert!(
+            n <= allowed,
+            "{label:?} has {n} systems, which play_game would skip"
+        );
+    }
+}
+
+#[test]
+fn play_game_equals_stepping_one_by_one() {
+    let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 100, 6);
+    let mut a = headless_app(c.clone()).unwrap();
+    let fast = aspl_soccer::sim::play_game(&mut a);
+    let mut b = headless_app(c).unwrap();
+    loop {
+        step(&mut b);
+        if b.world().resource::<MatchState>().game_over {
+            break;
+        }
+    }
+    let slow = b
+        .world()
+        .resource::<aspl_soccer::sim::GameLog>()
+        .0
+        .last()
+        .cloned()
+        .unwrap();
+    assert_eq!(fast, slow);
 }

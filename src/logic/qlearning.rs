@@ -263,22 +263,27 @@ pub fn boltzmann_probs(q: &[f32], beta: f32, out: &mut Vec<f32>) {
 }
 
 /// Samples an action from the Boltzmann distribution of `q`, given a uniform draw `u` in
-/// [0, 1). Deterministic in `u`; never overflows (the max is subtracted first).
-pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32) -> usize {
+/// [0, 1). Deterministic in `u`; never overflows (the max is subtracted first). `weights` is
+/// scratch space, reused between calls so the hot path does not allocate.
+pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32, weights: &mut Vec<f32>) -> usize {
+    if beta == 0.0 {
+        // Uniform: the cumulative walk below would land on the same index.
+        return ((u * q.len() as f32) as usize).min(q.len().saturating_sub(1));
+    }
     let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    let sum: f32 = q.iter().map(|&x| (beta * (x - max)).exp()).sum();
-    let mut acc = 0.0;
+    weights.clear();
+    weights.extend(q.iter().map(|&x| (beta * (x - max)).exp()));
+    let sum: f32 = weights.iter().sum();
     let goal = u * sum;
-    for (i, &x) in q.iter().enumerate() {
-        acc += (beta * (x - max)).exp();
+    let mut acc = 0.0;
+    for (i, &w) in weights.iter().enumerate() {
+        acc += w;
         if goal < acc {
             return i;
         }
     }
     // Rounding can leave `goal` at the very top: take the last action with weight.
-    q.iter()
-        .rposition(|&x| (beta * (x - max)).exp() > 0.0)
-        .unwrap_or(0)
+    weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
 }
 
 /// The greedy action of `q`: the argmax, ties to the lowest index.
@@ -408,16 +413,26 @@ mod tests {
         boltzmann_probs(&[1.0, -3.0, 0.5, 10.0], 0.0, &mut p);
         assert!(p.iter().all(|&x| close(x, 0.25)));
         // Uniform draws land in each quarter.
-        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.1), 0);
-        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.6), 2);
-        assert_eq!(boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.99), 3);
+        assert_eq!(
+            boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.1, &mut p),
+            0
+        );
+        assert_eq!(
+            boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.6, &mut p),
+            2
+        );
+        assert_eq!(
+            boltzmann_sample(&[1.0, -3.0, 0.5, 10.0], 0.0, 0.99, &mut p),
+            3
+        );
     }
 
     #[test]
     fn boltzmann_large_beta_picks_the_argmax() {
         let q = [0.1, 0.3, 0.29, -1.0];
+        let mut w = Vec::new();
         for u in [0.0, 0.3, 0.7, 0.999_999] {
-            assert_eq!(boltzmann_sample(&q, 1.0e4, u), 1);
+            assert_eq!(boltzmann_sample(&q, 1.0e4, u, &mut w), 1);
         }
         assert_eq!(greedy(&q), 1);
     }

@@ -1,5 +1,7 @@
-//! Turns each robot's [`ChosenAction`] into motor commands at every physics step: the drive
-//! force, turning towards the drive direction, and kicks (at most one per cycle).
+//! Turns each robot's [`ChosenAction`] into motor commands: the drive force and the turn
+//! towards the drive direction are set on the first step of each decision cycle and held
+//! for the cycle, like a RoboCup server command; kicks are checked at every physics step, so
+//! a robot that reaches the ball mid-cycle kicks then (at most once per cycle).
 
 use bevy::prelude::*;
 use bevy_rapier2d::prelude::*;
@@ -19,9 +21,6 @@ pub(super) fn plugin(app: &mut App) {
     // Commands are written just before rapier syncs the bodies.
     app.add_systems(FixedUpdate, apply_actions.in_set(SimSystems::Actuate));
 }
-
-/// Gain of the heading controller (1/s): angular velocity per radian of heading error.
-const TURN_GAIN: f32 = 20.0;
 
 fn apply_actions(
     config: Res<MatchConfig>,
@@ -53,6 +52,7 @@ fn apply_actions(
     );
     let ball_pos = ball.0.translation.truncate();
     let p = &config.robot;
+    let cycle_s = config.steps_per_cycle as f32 * config.dt();
     for (robot, t, field, human, mut chosen, mut force, mut vel) in &mut robots {
         let id = robot.id;
         let (me, heading) = pose(t);
@@ -109,10 +109,15 @@ fn apply_actions(
                 });
             }
         }
+        // Writing rapier's inputs costs a sync per body, so motor commands change only when
+        // a cycle begins.
+        if !state.decision_step {
+            continue;
+        }
         if force.force != cmd.drive {
             force.force = cmd.drive;
         }
-        // Turn to face the drive direction; hold the heading when standing still.
+        // Turn to face the drive direction within the cycle; hold the heading when still.
         let want = if cmd.drive.length_squared() > 1e-6 {
             cmd.drive.to_angle()
         } else {
@@ -120,7 +125,7 @@ fn apply_actions(
         };
         let err = (want - heading + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU)
             - std::f32::consts::PI;
-        let spin = (err * TURN_GAIN).clamp(-p.turn_rate_max, p.turn_rate_max);
+        let spin = (err / cycle_s).clamp(-p.turn_rate_max, p.turn_rate_max);
         if vel.angular != spin {
             vel.angular = spin;
         }

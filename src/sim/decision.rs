@@ -66,6 +66,7 @@ fn choose_actions(
         &mut Learner,
         &mut RobotRng,
     )>,
+    mut weights: Local<Vec<f32>>,
 ) {
     let beta = beta_at(&config.learning, state.game, control.total_games);
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
@@ -79,7 +80,8 @@ fn choose_actions(
                 let table = &policy.tables[policy.table_for(robot.id.number)];
                 let row = s as usize * LEVELS + level.index();
                 let a = if learning {
-                    let a = boltzmann_sample(table.row(row), beta, rng.random::<f32>());
+                    let a =
+                        boltzmann_sample(table.row(row), beta, rng.random::<f32>(), &mut weights);
                     learner.history.push(HistoryEntry {
                         row: row as u32,
                         action: a as u16,
@@ -98,7 +100,8 @@ fn choose_actions(
                 let table = &policy.tables[0];
                 let row = s as usize;
                 let u = if learning {
-                    let u = boltzmann_sample(table.row(row), beta, rng.random::<f32>());
+                    let u =
+                        boltzmann_sample(table.row(row), beta, rng.random::<f32>(), &mut weights);
                     learner.history.push(HistoryEntry {
                         row: row as u32,
                         action: u as u16,

@@ -149,13 +149,21 @@ pub fn step(app: &mut App) {
 
 /// Steps until the current game ends and returns its report. The next step starts a new
 /// game (kick-off, learners of the next phase).
+///
+/// The same steps as [`step`], without its per-step cost of taking five schedules out of
+/// the world and putting them back: every system of the simulation lives in `FixedUpdate`
+/// (a test checks that the other fixed schedules are empty), so the loop holds that one
+/// schedule out of the world for the whole game.
 pub fn play_game(app: &mut App) -> GameReport {
-    loop {
-        step(app);
-        if app.world().resource::<MatchState>().game_over {
-            break;
-        }
-    }
+    app.world_mut()
+        .schedule_scope(FixedUpdate, |world, schedule| {
+            loop {
+                schedule.run(world);
+                if world.resource::<MatchState>().game_over {
+                    break;
+                }
+            }
+        });
     app.world()
         .resource::<GameLog>()
         .0

@@ -11,10 +11,12 @@ pub(super) fn plugin(app: &mut App) {
     app.add_systems(FixedUpdate, update_perception.in_set(SimSystems::Sense));
 }
 
-/// Planar position and heading of a transform.
+/// Planar position and heading of a transform. Bodies only ever turn about z, so the
+/// heading is read straight off the quaternion (a full Euler decomposition costs more than a
+/// robot's whole decision).
 pub(super) fn pose(t: &Transform) -> (Vec2, f32) {
-    let heading = t.rotation.to_euler(EulerRot::ZYX).0;
-    (t.translation.truncate(), heading)
+    let q = t.rotation;
+    (t.translation.truncate(), 2.0 * q.z.atan2(q.w))
 }
 
 fn update_perception(

@@ -42,10 +42,10 @@ fn spawn_pitch(mut commands: Commands, pitch: Res<MatchPitch>) {
             WallShape::Cuboid { center, half } => (Collider::cuboid(half.x, half.y), center),
             WallShape::Triangle([a, b, c]) => (Collider::triangle(a, b, c), Vec2::ZERO),
         };
+        // A collider without a rigid body is static: no body to integrate or write back.
         commands.spawn((
             Name::new("Wall"),
             Wall,
-            RigidBody::Fixed,
             collider,
             Restitution::new(WALL_RESTITUTION),
             Friction::new(WALL_FRICTION),
@@ -55,6 +55,8 @@ fn spawn_pitch(mut commands: Commands, pitch: Res<MatchPitch>) {
 }
 
 fn spawn_ball(mut commands: Commands, config: Res<MatchConfig>) {
+    // No CCD: the fastest kick moves the ball 5 cm per step, less than a wall is thick, and
+    // the ball cannot pass a 7.5 cm robot in one step either.
     commands.spawn((
         Name::new("Ball"),
         Ball,
@@ -69,7 +71,6 @@ fn spawn_ball(mut commands: Commands, config: Res<MatchConfig>) {
         },
         Velocity::zero(),
         ActiveEvents::COLLISION_EVENTS,
-        Ccd::enabled(),
         Transform::default(),
     ));
 }
