@@ -273,12 +273,11 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
             path: path.clone(),
             source,
         })?;
-        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state).map_err(|source| {
-            RunError::Policy {
+        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state, c.learning.neutral_prior)
+            .map_err(|source| RunError::Policy {
                 path: path.clone(),
                 source,
-            }
-        })?;
+            })?;
         loaded[team.index()] = Some(p);
     }
     Ok(loaded)

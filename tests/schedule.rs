@@ -178,3 +178,22 @@ fn play_game_equals_stepping_one_by_one() {
         .unwrap();
     assert_eq!(fast, slow);
 }
+
+#[test]
+fn no_simulation_system_is_ambiguous() {
+    // Every system of ours has a definite order relative to every other system that touches
+    // the same data (rapier's own internal ambiguities are upstream's and left out).
+    let mut app = headless_app(common::config(2, TeamKind::Aspl, TeamKind::Q, 30, 4)).unwrap();
+    step(&mut app);
+    let world = app.world_mut();
+    world.resource_scope(|world, schedules: Mut<Schedules>| {
+        let schedule = schedules.get(FixedUpdate).unwrap();
+        let graph = schedule.graph();
+        let ours: Vec<_> = graph
+            .conflicting_systems()
+            .to_string(graph, world.components())
+            .filter(|(a, b, _)| a.contains("aspl_soccer") || b.contains("aspl_soccer"))
+            .collect();
+        assert!(ours.is_empty(), "ambiguous: {ours:#?}");
+    });
+}

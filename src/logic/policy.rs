@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::aspl::{ALL_ACTIONS, LEVELS, SUBSPACE};
+use super::aspl::{ALL_ACTIONS, LEVELS, NEUTRAL_ACTION, SUBSPACE};
 use super::config::TeamKind;
 use super::discretize::StateEncoding;
 use super::qlearning::QTable;
@@ -32,12 +32,19 @@ pub struct TeamPolicy {
 }
 
 impl TeamPolicy {
-    /// Fresh zero tables for a learning team of `team_size` robots, or `None` for a kind that
-    /// does not learn.
-    pub fn new(kind: TeamKind, team_size: usize, states: usize) -> Option<TeamPolicy> {
+    /// Fresh tables for a learning team of `team_size` robots, or `None` for a kind that
+    /// does not learn. ASPL rows start with `neutral_prior` on the neutral action.
+    pub fn new(
+        kind: TeamKind,
+        team_size: usize,
+        states: usize,
+        neutral_prior: f32,
+    ) -> Option<TeamPolicy> {
         let tables = match kind {
             TeamKind::Aspl => (0..team_size)
-                .map(|_| QTable::new(states * LEVELS, SUBSPACE))
+                .map(|_| {
+                    QTable::with_prior(states * LEVELS, SUBSPACE, NEUTRAL_ACTION, neutral_prior)
+                })
                 .collect(),
             TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],
             _ => return None,
@@ -104,12 +111,14 @@ impl TeamPolicy {
     }
 
     /// Parses a policy file and checks it against what the config expects: the team kind,
-    /// its size (ASPL only: one table per robot) and the state encoding.
+    /// its size (ASPL only: one table per robot) and the state encoding. Rows the file does
+    /// not hold start from `neutral_prior`, as in [`TeamPolicy::new`].
     pub fn from_json(
         text: &str,
         kind: TeamKind,
         team_size: usize,
         encoding: &StateEncoding,
+        neutral_prior: f32,
     ) -> Result<TeamPolicy, PolicyError> {
         let probe: serde_json::Value =
             serde_json::from_str(text).map_err(|e| PolicyError::NotJson(e.to_string()))?;
@@ -148,7 +157,7 @@ impl TeamPolicy {
                 format!("{encoding:?}"),
             ));
         }
-        let mut policy = TeamPolicy::new(kind, team_size, encoding.states())
+        let mut policy = TeamPolicy::new(kind, team_size, encoding.states(), neutral_prior)
             .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
         let expected = (
             policy.rows_per_state(),
@@ -253,7 +262,7 @@ mod tests {
 
     fn trained(kind: TeamKind, size: usize) -> TeamPolicy {
         let enc = StateEncoding::default();
-        let mut p = TeamPolicy::new(kind, size, enc.states()).unwrap();
+        let mut p = TeamPolicy::new(kind, size, enc.states(), 0.0).unwrap();
         p.tables[0].update(17, 3, 0.625, 1.0);
         p.tables.last_mut().unwrap().update(2, 1, -0.1, 1.0);
         p.games_trained = 40;
@@ -265,7 +274,7 @@ mod tests {
         let enc = StateEncoding::default();
         for (kind, size) in [(TeamKind::Aspl, 3), (TeamKind::Q, 5)] {
             let p = trained(kind, size);
-            let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc).unwrap();
+            let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc, 0.0).unwrap();
             assert_eq!(back, p);
         }
     }
@@ -276,29 +285,29 @@ mod tests {
         let json = trained(TeamKind::Aspl, 3).to_json(&enc);
         let cut = &json[..json.len() / 2];
         assert!(matches!(
-            TeamPolicy::from_json(cut, TeamKind::Aspl, 3, &enc),
+            TeamPolicy::from_json(cut, TeamKind::Aspl, 3, &enc, 0.0),
             Err(PolicyError::NotJson(_))
         ));
         assert_eq!(
-            TeamPolicy::from_json("{\"hello\": 1}", TeamKind::Aspl, 3, &enc),
+            TeamPolicy::from_json("{\"hello\": 1}", TeamKind::Aspl, 3, &enc, 0.0),
             Err(PolicyError::Foreign)
         );
-        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc, 0.0).unwrap_err();
         assert!(
             e.to_string().contains("team size is 3 in the file but 5"),
             "{e}"
         );
-        let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc, 0.0).unwrap_err();
         assert!(e.to_string().contains("team kind"), "{e}");
         let other = StateEncoding {
             pitch_bands: 4,
             ..StateEncoding::default()
         };
-        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 3, &other).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 3, &other, 0.0).unwrap_err();
         assert!(e.to_string().contains("state encoding"), "{e}");
         let v2 = json.replace("\"version\":1", "\"version\":2");
         assert_eq!(
-            TeamPolicy::from_json(&v2, TeamKind::Aspl, 3, &enc),
+            TeamPolicy::from_json(&v2, TeamKind::Aspl, 3, &enc, 0.0),
             Err(PolicyError::Version(2))
         );
     }

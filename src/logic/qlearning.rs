@@ -50,6 +50,18 @@ pub struct LearnConfig {
     pub beta_end: f32,
     /// N, the games each ASPL robot learns for before the next one takes over (SPEC 6).
     pub phase_games: u32,
+    /// How much the greedy choice (teammates outside their phase, evaluation) distrusts
+    /// rarely tried actions: an action tried n times is ranked by `Q − pessimism / √n`.
+    /// 0 is the plain argmax over the tried actions.
+    pub greedy_pessimism: f32,
+    /// Starting value of every ASPL row's neutral action (offset 0, force 3/4 F_max), 0 for
+    /// the paper's all-zero start. A tried action must beat it to be played greedily, and
+    /// the Boltzmann choice leans on it until the neutral action's own first update.
+    pub neutral_prior: f32,
+    /// A chosen action is held for up to this many decision cycles while the robot's level
+    /// stays the same (1: a new choice every cycle, as in the paper). Each choice is one
+    /// history entry.
+    pub hold_cycles: u32,
 }
 
 impl Default for LearnConfig {
@@ -62,6 +74,9 @@ impl Default for LearnConfig {
             beta_start: 0.0,
             beta_end: 60.0,
             phase_games: 20,
+            greedy_pessimism: 0.0,
+            neutral_prior: 0.0,
+            hold_cycles: 1,
         }
     }
 }
@@ -102,6 +117,18 @@ impl QTable {
             counts: vec![0; rows * width],
             visited: vec![false; rows],
         }
+    }
+
+    /// A table whose every row starts with `value` for `action` and 0 elsewhere: a prior
+    /// that the first real update of that entry replaces (its step is 1/1).
+    pub fn with_prior(rows: usize, width: usize, action: usize, value: f32) -> QTable {
+        let mut t = QTable::new(rows, width);
+        if value != 0.0 {
+            for r in 0..rows {
+                t.values[r * width + action] = value;
+            }
+        }
+        t
     }
 
     /// Number of rows.
@@ -297,24 +324,40 @@ pub fn greedy(q: &[f32]) -> usize {
     best
 }
 
-/// The greedy action among the actions that have been tried (`counts > 0`), ties to the
-/// lowest index; `default` (if given) competes with its own value even when untried, and wins
-/// ties. `None` when nothing was tried and there is no default.
+/// The greedy action among the actions that have been tried (`counts > 0`), ranked by the
+/// pessimistic value `Q − pessimism / √n`, ties to the lowest index; `default` (if given)
+/// competes with its plain value even when untried, and wins ties. `None` when nothing was
+/// tried and there is no default.
 ///
 /// A plain argmax over a partly-explored row is not a policy: untried actions sit at 0, so a
 /// row whose tried actions all returned ≤ 0 (a conceded goal, or time running out) would pick
-/// action 0 (offset −π/2, force 0), and the robot would stand still.
-pub fn greedy_tried(q: &[f32], counts: &[u32], default: Option<usize>) -> Option<usize> {
-    let mut best = default;
-    for (i, (&x, &n)) in q.iter().zip(counts).enumerate() {
+/// action 0 (offset −π/2, force 0), and the robot would stand still. And with noisy returns
+/// the argmax of a few samples favours the luckiest action; the `pessimism` term asks an
+/// action tried n times to beat the others by more than its uncertainty.
+pub fn greedy_tried(
+    q: &[f32],
+    counts: &[u32],
+    default: Option<usize>,
+    pessimism: f32,
+) -> Option<usize> {
+    let score = |i: usize| {
+        if Some(i) == default && counts[i] == 0 {
+            q[i]
+        } else {
+            q[i] - pessimism / (counts[i].max(1) as f32).sqrt()
+        }
+    };
+    let mut best = default.map(|d| (d, score(d)));
+    for (i, &n) in counts.iter().enumerate().take(q.len()) {
         if n == 0 || Some(i) == default {
             continue;
         }
-        if best.is_none_or(|b| x.total_cmp(&q[b]).is_gt()) {
-            best = Some(i);
+        let s = score(i);
+        if best.is_none_or(|(_, b)| s.total_cmp(&b).is_gt()) {
+            best = Some((i, s));
         }
     }
-    best
+    best.map(|(i, _)| i)
 }
 
 #[cfg(test)]
@@ -452,22 +495,26 @@ mod tests {
     fn greedy_ignores_untried_actions_and_prefers_the_default() {
         let q = [0.0, -0.5, -0.2, 0.0];
         let n = [0, 3, 1, 0];
-        assert_eq!(greedy_tried(&q, &n, None), Some(2));
+        assert_eq!(greedy_tried(&q, &n, None, 0.0), Some(2));
         // The untried default (value 0) beats tried actions that lost.
-        assert_eq!(greedy_tried(&q, &n, Some(3)), Some(3));
+        assert_eq!(greedy_tried(&q, &n, Some(3), 0.0), Some(3));
         let q = [0.0, 0.4, 0.4, 0.4];
         assert_eq!(
-            greedy_tried(&q, &[0, 1, 1, 1], Some(2)),
+            greedy_tried(&q, &[0, 1, 1, 1], Some(2), 0.0),
             Some(2),
             "default wins ties"
         );
         let q = [0.0, 0.4, 0.3, 0.1];
         assert_eq!(
-            greedy_tried(&q, &[0, 1, 1, 0], Some(3)),
+            greedy_tried(&q, &[0, 1, 1, 0], Some(3), 0.0),
             Some(1),
             "a better tried action wins"
         );
-        assert_eq!(greedy_tried(&q, &[0; 4], None), None);
+        assert_eq!(greedy_tried(&q, &[0; 4], None, 0.0), None);
+        // Pessimism: a lucky single try loses to a well-tried action.
+        let q = [0.5, 0.3];
+        assert_eq!(greedy_tried(&q, &[1, 100], None, 0.0), Some(0));
+        assert_eq!(greedy_tried(&q, &[1, 100], None, 0.3), Some(1));
     }
 
     #[test]

@@ -69,12 +69,27 @@ fn choose_actions(
     mut weights: Local<Vec<f32>>,
 ) {
     let beta = beta_at(&config.learning, state.game, control.total_games);
+    let pessimism = config.learning.greedy_pessimism;
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
         let team = robot.id.team;
         let s = config.state.encode(perception, &pitch);
+        // A learner's choice stands for up to `hold_cycles` cycles while its level does.
+        let kind = config.team(team).kind;
+        if kind.learns()
+            && chosen.held + 1 < config.learning.hold_cycles
+            && (kind == TeamKind::Q || chosen.level == level.0)
+        {
+            chosen.held += 1;
+            chosen.state = s;
+            chosen.kicked = false;
+            chosen.receiver = field.context.free_teammate.map(|(n, _)| n);
+            level.0 = chosen.level;
+            stats.teams[team.index()].levels[chosen.level.index()] += 1;
+            continue;
+        }
         let policy = policies.0[team.index()].as_ref();
         let learning = learner.learning && control.learning[team.index()];
-        let (lvl, action) = match config.team(team).kind {
+        let (lvl, action) = match kind {
             TeamKind::Aspl => {
                 let Some(policy) = policy else { continue };
                 let table = &policy.tables[policy.table_for(robot.id.number)];
@@ -90,8 +105,13 @@ fn choose_actions(
                     a
                 } else {
                     // Unseen states and actions fall back to the level's neutral parameters.
-                    greedy_tried(table.row(row), table.counts(row), Some(NEUTRAL_ACTION))
-                        .unwrap_or(NEUTRAL_ACTION)
+                    greedy_tried(
+                        table.row(row),
+                        table.counts(row),
+                        Some(NEUTRAL_ACTION),
+                        pessimism,
+                    )
+                    .unwrap_or(NEUTRAL_ACTION)
                 };
                 (level.0, a)
             }
@@ -110,7 +130,7 @@ fn choose_actions(
                     u
                 } else {
                     // Unseen states pick uniformly at random (SPEC 6).
-                    greedy_tried(table.row(row), table.counts(row), None)
+                    greedy_tried(table.row(row), table.counts(row), None, pessimism)
                         .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS))
                 };
                 (Level::from_index(u / SUBSPACE), u % SUBSPACE)
@@ -130,6 +150,7 @@ fn choose_actions(
             receiver: field.context.free_teammate.map(|(n, _)| n),
             state: s,
             kicked: false,
+            held: 0,
         };
         stats.teams[team.index()].levels[lvl.index()] += 1;
     }

@@ -21,7 +21,12 @@ pub(super) fn plugin(app: &mut App) {
     let pitch = config.pitch();
     let policies = Team::BOTH.map(|t| {
         let team = config.team(t);
-        TeamPolicy::new(team.kind, team.size, config.state.states())
+        TeamPolicy::new(
+            team.kind,
+            team.size,
+            config.state.states(),
+            config.learning.neutral_prior,
+        )
     });
     app.insert_resource(MatchPitch(pitch))
         .insert_resource(Policies(policies))

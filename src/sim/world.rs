@@ -76,6 +76,8 @@ pub struct ChosenAction {
     pub state: u32,
     /// Whether the robot already kicked in this cycle (one kick per cycle).
     pub kicked: bool,
+    /// Decision cycles this choice has been held for.
+    pub held: u32,
 }
 
 impl Default for ChosenAction {
@@ -86,6 +88,7 @@ impl Default for ChosenAction {
             receiver: None,
             state: 0,
             kicked: false,
+            held: 0,
         }
     }
 }
