@@ -1,51 +1,58 @@
-//! Learning works: the learning curves rise, and trained teams beat untrained ones.
-//!
-//! What these tests hold, measured on this machine (see the README's "What is true"):
-//! at 1 v 1 an ASPL team with the neutral parameters of SPEC 6 already beats a random team
-//! by far, and short training does not yet make its greedy policy better than those neutral
-//! parameters; at 5 v 5 neither beats random clearly. So the learning itself is tested by the
-//! rise of the training curve and by pure Q against its untrained self.
+//! Learning works: after a few hundred short games a trained ASPL team beats a random team by
+//! a clear margin at 1 v 1 and 5 v 5, the 1 v 1 learning curve rises, and trained pure Q beats
+//! its untrained self. The figures these margins were set from are in the README.
 
 mod common;
 
 use aspl_soccer::logic::config::TeamKind;
-use aspl_soccer::run::{RunOptions, run, simulate};
+use aspl_soccer::run::{CurveRow, RunOptions, run, simulate};
 
-fn goals(curve: &[aspl_soccer::run::CurveRow], blocks: std::ops::Range<usize>) -> (u32, u32) {
-    curve[blocks]
-        .iter()
-        .fold((0, 0), |(b, y), r| (b + r.blue_goals, y + r.yellow_goals))
+fn goals(curve: &[CurveRow], blocks: std::ops::Range<usize>) -> u32 {
+    curve[blocks].iter().map(|r| r.blue_goals).sum()
+}
+
+/// Trains `blue` against random for 300 games of 300 cycles (seed 21), then plays the frozen
+/// policy against random for 40 games (seed 99). Returns the training curve (blocks of 50
+/// games) and the evaluation's (blue, yellow) goals.
+fn train_then_eval(size: usize, blue: TeamKind) -> (Vec<CurveRow>, u32, u32) {
+    let dir = tempfile::tempdir().unwrap();
+    let c = common::config(size, blue, TeamKind::Random, 300, 21);
+    let trained = run(&RunOptions {
+        block: 50,
+        ..common::options(c.clone(), 300, dir.path().to_path_buf())
+    })
+    .unwrap();
+    let eval = RunOptions {
+        load: [Some(dir.path().join("blue.policy.json")), None],
+        learn: false,
+        config: aspl_soccer::SimConfig { seed: 99, ..c },
+        ..common::options(Default::default(), 40, dir.path().join("eval"))
+    };
+    let s = run(&eval).unwrap().summary;
+    (trained.curve, s.blue.goals, s.yellow.goals)
 }
 
 #[test]
-fn aspl_learning_curve_rises_at_1v1() {
-    // 1000 games of 200 cycles against random, goals summed every 100 games.
-    let c = common::config(1, TeamKind::Aspl, TeamKind::Random, 200, 21);
-    let opts = RunOptions {
-        block: 100,
-        ..common::options(c, 1000, "unused".into())
-    };
-    let r = simulate(&opts).unwrap();
-    let (first, _) = goals(&r.curve, 0..2);
-    let (last, _) = goals(&r.curve, 8..10);
+fn trained_aspl_beats_random_at_1v1_and_its_curve_rises() {
+    let (curve, b, y) = train_then_eval(1, TeamKind::Aspl);
     assert!(
-        last as f64 >= 1.5 * first as f64,
-        "first 200 games {first}, last 200 games {last}"
+        b >= 2 * y.max(1) && b >= 40,
+        "trained aspl {b} : {y} random"
+    );
+    let (first, last) = (goals(&curve, 0..2), goals(&curve, 4..6));
+    assert!(
+        last as f64 >= 1.3 * first as f64,
+        "first 100 games {first} goals, last 100 {last}"
     );
 }
 
 #[test]
-fn aspl_with_neutral_parameters_beats_random_at_1v1() {
-    // At 5 v 5 it does not (about even, measured): see the README's "What is true".
-    let c = common::config(1, TeamKind::Aspl, TeamKind::Random, 300, 31);
-    let s = simulate(&RunOptions {
-        learn: false,
-        ..common::options(c, 20, "unused".into())
-    })
-    .unwrap()
-    .summary;
-    let (b, y) = (s.blue.goals, s.yellow.goals);
-    assert!(b >= 3 * y.max(1) && b >= 20, "aspl {b} : {y} random");
+fn trained_aspl_beats_random_at_5v5() {
+    let (_, b, y) = train_then_eval(5, TeamKind::Aspl);
+    assert!(
+        b >= 2 * y.max(1) && b >= 20,
+        "trained aspl {b} : {y} random"
+    );
 }
 
 #[test]

@@ -138,7 +138,7 @@ impl Level {
 pub struct Thresholds {
     /// "Has the ball": AR_B at or above this (default 20: within 0.10 m).
     pub possession_ar_b: f32,
-    /// "Close to the goal" (shoot): AR_G at or above this (default 3: within 0.67 m).
+    /// "Close to the goal" (shoot): AR_G at or above this (default 1.5: within 1.33 m).
     pub shoot_ar_g: f32,
     /// "Opponents press": RP_Q at or above this (default 3.5: one opponent within 0.29 m).
     pub press_rp_q: f32,
@@ -155,7 +155,7 @@ impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
             possession_ar_b: 20.0,
-            shoot_ar_g: 3.0,
+            shoot_ar_g: 1.5,
             press_rp_q: 3.5,
             avoid_rp_q: 6.5,
             defensive_zone: 0.33,
@@ -361,7 +361,7 @@ mod tests {
     #[test]
     fn level_3_free_ball_in_midfield() {
         assert_eq!(
-            level_at(v(0.0, 0.0), v(0.05, 0.0), &[], &[]),
+            level_at(v(-0.3, 0.0), v(-0.25, 0.0), &[], &[]),
             Level::Dribble
         );
     }
@@ -403,7 +403,12 @@ mod tests {
 
     #[test]
     fn level_8_pass_when_pressed_and_a_mate_is_free() {
-        let l = level_at(v(0.0, 0.0), v(0.05, 0.0), &[v(0.15, 0.1)], &[v(0.2, -0.6)]);
+        let l = level_at(
+            v(-0.3, 0.0),
+            v(-0.25, 0.0),
+            &[v(-0.15, 0.1)],
+            &[v(-0.1, -0.6)],
+        );
         assert_eq!(l, Level::Pass);
     }
 

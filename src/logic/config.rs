@@ -444,6 +444,29 @@ impl SimConfig {
                 "must be at least 1",
             ));
         }
+        if l.hold_cycles == 0 {
+            return Err(out_of_range(
+                "learning.hold_cycles",
+                0,
+                "must be at least 1",
+            ));
+        }
+        check(
+            "learning.neutral_prior",
+            l.neutral_prior,
+            -1.0,
+            1.0,
+            false,
+            false,
+        )?;
+        check(
+            "learning.greedy_pessimism",
+            l.greedy_pessimism,
+            0.0,
+            10.0,
+            false,
+            false,
+        )?;
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         Ok(())
     }
@@ -494,6 +517,8 @@ mod tests {
         assert!(e.contains("learning.gamma") && e.contains("(0, 1)"), "{e}");
         let e = err("(learning: (gamma: 0.0))");
         assert!(e.contains("learning.gamma"), "{e}");
+        let e = err("(learning: (hold_cycles: 0))");
+        assert!(e.contains("learning.hold_cycles"), "{e}");
         let e = err("(learning: (alpha: 1.5))");
         assert!(e.contains("learning.alpha") && e.contains("(0, 1]"), "{e}");
         let e = err("(state: (ball_distance_edges_m: [0.5, 0.2]))");

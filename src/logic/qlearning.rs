@@ -74,8 +74,8 @@ impl Default for LearnConfig {
             beta_start: 0.0,
             beta_end: 60.0,
             phase_games: 20,
-            greedy_pessimism: 0.0,
-            neutral_prior: 0.0,
+            greedy_pessimism: 0.3,
+            neutral_prior: 0.1,
             hold_cycles: 1,
         }
     }
