@@ -61,6 +61,7 @@ pub fn floor_cycles_per_second(team_size: usize, cycles: u32) -> f64 {
         ..PhysicsWorld::default()
     };
     world.integration_parameters.dt = c.dt();
+    world.integration_parameters.num_solver_iterations = c.solver_iterations;
     for w in pitch.walls() {
         let (body, collider) = match w {
             WallShape::Cuboid { center, half } => (

@@ -130,6 +130,10 @@ pub struct SimConfig {
     pub steps_per_cycle: u32,
     /// Physics steps per simulated second.
     pub physics_hz: f32,
+    /// Rapier's solver iterations per step (rapier's default is 4). Contacts here are
+    /// robots and a ball sliding on a plane, with no stacks to keep upright: 2 resolve them
+    /// without visible overlap, at about half the solver's cost.
+    pub solver_iterations: usize,
     /// How far a robot sees other robots (m); `None` sees the whole pitch.
     pub view_range_m: Option<f32>,
     /// Robot and kick physics.
@@ -171,6 +175,7 @@ impl Default for SimConfig {
             cycles_per_game: 3000,
             steps_per_cycle: 6,
             physics_hz: 60.0,
+            solver_iterations: 2,
             view_range_m: Some(1.0),
             robot: RobotParams::default(),
             potentials: PotentialWeights::default(),
@@ -337,6 +342,13 @@ impl SimConfig {
             ));
         }
         check("physics_hz", self.physics_hz, 10.0, 1000.0, false, false)?;
+        if !(1..=32).contains(&self.solver_iterations) {
+            return Err(out_of_range(
+                "solver_iterations",
+                self.solver_iterations,
+                "must be 1 to 32",
+            ));
+        }
         if let Some(v) = self.view_range_m {
             positive("view_range_m", v)?;
         }

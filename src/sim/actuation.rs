@@ -54,6 +54,11 @@ fn apply_actions(
     let p = &config.robot;
     let cycle_s = config.steps_per_cycle as f32 * config.dt();
     for (robot, t, field, human, mut chosen, mut force, mut vel) in &mut robots {
+        // Between cycle starts only a possible kick is left to decide.
+        let may_kick_now = !chosen.kicked && (chosen.level.is_kick() || human.kick);
+        if !state.decision_step && !may_kick_now {
+            continue;
+        }
         let id = robot.id;
         let (me, heading) = pose(t);
         let receiver = chosen.receiver.and_then(|n| {

@@ -9,13 +9,15 @@ use bevy_rapier2d::rapier::dynamics::IntegrationParameters;
 use super::{MatchConfig, SimSystems};
 
 pub(super) fn plugin(app: &mut App) {
-    let dt = app.world().resource::<MatchConfig>().dt();
+    let config = &app.world().resource::<MatchConfig>().0;
+    let (dt, iterations) = (config.dt(), config.solver_iterations);
     // Must exist before the rapier plugin is added, or it installs a variable step whose
     // results depend on the wall clock.
     app.insert_resource(TimestepMode::Fixed { dt, substeps: 1 });
     let init = RapierContextInitialization::InitializeDefaultRapierContext {
         integration_parameters: IntegrationParameters {
             dt,
+            num_solver_iterations: iterations,
             ..IntegrationParameters::default()
         },
         rapier_configuration: RapierConfiguration {

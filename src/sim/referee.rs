@@ -228,15 +228,17 @@ fn call_the_game(
         place_ball(&mut ball, spot);
         tracker.pending = None;
     }
+    state.step += 1;
+    if !state.step.is_multiple_of(u64::from(config.steps_per_cycle)) {
+        return;
+    }
+    // Once a cycle is enough for robots: the walls hold them, this only catches the rare
+    // one squeezed through a corner.
     for (robot, mut t, mut v) in &mut robots {
         if pitch.is_escaped(t.translation.truncate()) {
             t.translation = robot.home.extend(0.0);
             *v = Velocity::zero();
         }
-    }
-    state.step += 1;
-    if !state.step.is_multiple_of(u64::from(config.steps_per_cycle)) {
-        return;
     }
     state.cycle += 1;
     tracker.cycles_untouched += 1;
