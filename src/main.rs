@@ -137,8 +137,8 @@ fn print_run(opts: &RunOptions) -> Result<()> {
         s.wall_seconds,
         s.cycles_per_second,
         s.blue.kind,
-        s.blue.goals,
-        s.yellow.goals,
+        s.blue.stats.goals,
+        s.yellow.stats.goals,
         s.yellow.kind,
         opts.out.display()
     );

@@ -122,29 +122,20 @@ pub struct CurveRow {
     pub yellow_states_visited: usize,
 }
 
-/// A team's totals in `summary.json`.
+/// A team's totals in `summary.json`: its kind and size, the counters of [`TeamStats`]
+/// (goals, shots, shots_scored, passes, passes_completed, collisions_own, levels) and the
+/// states its tables visited.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TeamSummary {
     /// Team kind.
     pub kind: TeamKind,
     /// Robots.
     pub size: usize,
-    /// Goals scored.
-    pub goals: u32,
-    /// Shots (level-1 kicks).
-    pub shots: u32,
-    /// Shots that scored before another robot touched the ball.
-    pub shots_scored: u32,
-    /// Passes (level-8 kicks).
-    pub passes: u32,
-    /// Passes whose next toucher was a teammate.
-    pub passes_completed: u32,
-    /// Collisions between two robots of this team.
-    pub collisions_own: u32,
+    /// The counters, summed over the run.
+    #[serde(flatten)]
+    pub stats: TeamStats,
     /// States visited by the team's tables at the end (0 for kinds without tables).
     pub states_visited: usize,
-    /// Decisions taken at each level, level 1 first.
-    pub levels: [u64; 8],
 }
 
 /// The whole of `summary.json`.
@@ -306,14 +297,8 @@ fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) ->
     TeamSummary {
         kind: config.team(team).kind,
         size: config.team(team).size,
-        goals: t.goals,
-        shots: t.shots,
-        shots_scored: t.shots_scored,
-        passes: t.passes,
-        passes_completed: t.passes_completed,
-        collisions_own: t.collisions_own,
+        stats: t.clone(),
         states_visited: states,
-        levels: t.levels,
     }
 }
 

@@ -29,7 +29,7 @@ fn train_then_eval(size: usize, blue: TeamKind, eval_games: u32) -> (Vec<CurveRo
         ..common::options(Default::default(), eval_games, dir.path().join("eval"))
     };
     let s = run(&eval).unwrap().summary;
-    (trained.curve, s.blue.goals, s.yellow.goals)
+    (trained.curve, s.blue.stats.goals, s.yellow.stats.goals)
 }
 
 #[test]
@@ -76,11 +76,11 @@ fn pure_q_learns_to_beat_its_untrained_self() {
     };
     let after = run(&eval).unwrap().summary;
     assert!(
-        after.blue.goals >= 2 * before.blue.goals.max(1),
+        after.blue.stats.goals >= 2 * before.blue.stats.goals.max(1),
         "trained {}:{}, untrained {}:{}",
-        after.blue.goals,
-        after.yellow.goals,
-        before.blue.goals,
-        before.yellow.goals
+        after.blue.stats.goals,
+        after.yellow.stats.goals,
+        before.blue.stats.goals,
+        before.yellow.stats.goals
     );
 }

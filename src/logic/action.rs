@@ -188,7 +188,17 @@ pub fn plan(
                 kick: None,
             }
         }
-        Level::DashToBall | Level::AvoidOpponent | Level::DashToGoal => Command {
+        Level::DashToBall => {
+            // Run to the ball so as to arrive behind it on the line to the goal (rotated by
+            // the offset): a robot that rams the ball from the side only knocks it away,
+            // and the next cycle's level (shoot, dribble, pass) needs it in front.
+            let line = Vec2::from_angle(DP[d]).rotate(unit_or(inp.goal - inp.ball, Vec2::X));
+            Command {
+                drive: approach(inp, line, strength * f_max),
+                kick: None,
+            }
+        }
+        Level::AvoidOpponent | Level::DashToGoal => Command {
             drive: dir * strength * f_max,
             kick: None,
         },
@@ -243,12 +253,28 @@ mod tests {
         let p = RobotParams::default();
         let mut inp = input();
         inp.ball = Vec2::new(0.5, 0.5);
-        let straight = plan(Level::DashToBall, action_index(2, 4), &inp, &p, true).drive;
-        let left = plan(Level::DashToBall, action_index(4, 4), &inp, &p, true).drive;
+        let straight = plan(Level::DashToGoal, action_index(2, 4), &inp, &p, true).drive;
+        let left = plan(Level::DashToGoal, action_index(4, 4), &inp, &p, true).drive;
         assert!((straight.length() - p.force_max_n).abs() < 1e-5);
         assert!((straight.angle_to(left) - std::f32::consts::FRAC_PI_2).abs() < 1e-5);
         let none = plan(Level::DashToBall, action_index(2, 0), &inp, &p, true).drive;
         assert_eq!(none, Vec2::ZERO);
+    }
+
+    #[test]
+    fn dash_to_ball_arrives_behind_it() {
+        let p = RobotParams::default();
+        let mut inp = input();
+        // Robot beside the ball: it goes round to the spot behind it, back and across.
+        inp.me = Vec2::new(0.3, 0.3);
+        inp.ball = Vec2::new(0.3, 0.0);
+        let d = plan(Level::DashToBall, NEUTRAL_ACTION, &inp, &p, true).drive;
+        assert!(d.x < 0.0 && d.y < 0.0, "{d}");
+        // Robot already behind the ball: straight at it.
+        inp.me = Vec2::new(0.0, 0.0);
+        inp.ball = Vec2::new(0.3, 0.0);
+        let d = plan(Level::DashToBall, NEUTRAL_ACTION, &inp, &p, true).drive;
+        assert!(d.x > 0.0 && d.y.abs() < 1e-4, "{d}");
     }
 
     #[test]

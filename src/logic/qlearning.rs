@@ -299,7 +299,15 @@ pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32, weights: &mut Vec<f32>) ->
     }
     let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
     weights.clear();
-    weights.extend(q.iter().map(|&x| (beta * (x - max)).exp()));
+    // Untried actions all sit at exactly 0: their weight is computed once.
+    let zero = (beta * (0.0 - max)).exp();
+    weights.extend(q.iter().map(|&x| {
+        if x == 0.0 {
+            zero
+        } else {
+            (beta * (x - max)).exp()
+        }
+    }));
     let sum: f32 = weights.iter().sum();
     let goal = u * sum;
     let mut acc = 0.0;

@@ -13,7 +13,10 @@ use crate::logic::aspl::{
 };
 use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
-use crate::logic::qlearning::{HistoryEntry, beta_at, boltzmann_sample, greedy_tried};
+use crate::logic::qlearning::{
+    History, HistoryEntry, QTable, beta_at, boltzmann_sample, greedy_tried,
+};
+use rand::rngs::ChaCha8Rng;
 
 pub(super) fn plugin(app: &mut App) {
     // Each step feeds the next: potentials need the perception, the level needs the
@@ -24,6 +27,32 @@ pub(super) fn plugin(app: &mut App) {
     );
     app.add_systems(FixedUpdate, select_levels.in_set(SimSystems::Level));
     app.add_systems(FixedUpdate, choose_actions.in_set(SimSystems::Choose));
+}
+
+/// The action of one robot in table row `row`: while it learns, a Boltzmann draw recorded
+/// in its history (entry `(row, u, v(row))`, equation 3); otherwise the greedy choice among
+/// tried actions, or `None` when the row offers nothing (the caller's fallback applies).
+fn choose_in_row(
+    table: &QTable,
+    row: usize,
+    learning: bool,
+    beta: f32,
+    pessimism: f32,
+    default: Option<usize>,
+    rng: &mut ChaCha8Rng,
+    weights: &mut Vec<f32>,
+    history: &mut History,
+) -> Option<usize> {
+    if !learning {
+        return greedy_tried(table.row(row), table.counts(row), default, pessimism);
+    }
+    let u = boltzmann_sample(table.row(row), beta, rng.random::<f32>(), weights);
+    history.push(HistoryEntry {
+        row: row as u32,
+        action: u as u16,
+        v: table.max(row),
+    });
+    Some(u)
 }
 
 fn update_potentials(
@@ -94,45 +123,37 @@ fn choose_actions(
                 let Some(policy) = policy else { continue };
                 let table = &policy.tables[policy.table_for(robot.id.number)];
                 let row = s as usize * LEVELS + level.index();
-                let a = if learning {
-                    let a =
-                        boltzmann_sample(table.row(row), beta, rng.random::<f32>(), &mut weights);
-                    learner.history.push(HistoryEntry {
-                        row: row as u32,
-                        action: a as u16,
-                        v: table.max(row),
-                    });
-                    a
-                } else {
-                    // Unseen states and actions fall back to the level's neutral parameters.
-                    greedy_tried(
-                        table.row(row),
-                        table.counts(row),
-                        Some(NEUTRAL_ACTION),
-                        pessimism,
-                    )
-                    .unwrap_or(NEUTRAL_ACTION)
-                };
+                // Unseen states and actions fall back to the level's neutral parameters.
+                let a = choose_in_row(
+                    table,
+                    row,
+                    learning,
+                    beta,
+                    pessimism,
+                    Some(NEUTRAL_ACTION),
+                    &mut rng.0,
+                    &mut weights,
+                    &mut learner.history,
+                )
+                .unwrap_or(NEUTRAL_ACTION);
                 (level.0, a)
             }
             TeamKind::Q => {
                 let Some(policy) = policy else { continue };
                 let table = &policy.tables[0];
-                let row = s as usize;
-                let u = if learning {
-                    let u =
-                        boltzmann_sample(table.row(row), beta, rng.random::<f32>(), &mut weights);
-                    learner.history.push(HistoryEntry {
-                        row: row as u32,
-                        action: u as u16,
-                        v: table.max(row),
-                    });
-                    u
-                } else {
-                    // Unseen states pick uniformly at random (SPEC 6).
-                    greedy_tried(table.row(row), table.counts(row), None, pessimism)
-                        .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS))
-                };
+                // Unseen states pick uniformly at random (SPEC 6).
+                let u = choose_in_row(
+                    table,
+                    s as usize,
+                    learning,
+                    beta,
+                    pessimism,
+                    None,
+                    &mut rng.0,
+                    &mut weights,
+                    &mut learner.history,
+                )
+                .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS));
                 (Level::from_index(u / SUBSPACE), u % SUBSPACE)
             }
             TeamKind::Scripted => (Level::KickToGoal, action_index(2, 4)),
