@@ -128,11 +128,13 @@ pub fn floor_cycles_per_second(team_size: usize, cycles: u32) -> f64 {
     f64::from(cycles) / start.elapsed().as_secs_f64()
 }
 
-/// Both measurements for one team size.
-pub fn bench(team_size: usize, games: u32, cycles: u32) -> BenchRow {
+/// Both measurements for one team size, each the best of `repeats` runs: on a shared
+/// machine the fastest run is the one least disturbed by other work.
+pub fn bench(team_size: usize, games: u32, cycles: u32, repeats: u32) -> BenchRow {
+    let best = |f: &dyn Fn() -> f64| (0..repeats.max(1)).map(|_| f()).fold(0.0, f64::max);
     BenchRow {
         team_size,
-        sim_cycles_per_second: sim_cycles_per_second(team_size, games, cycles, 7),
-        floor_cycles_per_second: floor_cycles_per_second(team_size, games * cycles),
+        sim_cycles_per_second: best(&|| sim_cycles_per_second(team_size, games, cycles, 7)),
+        floor_cycles_per_second: best(&|| floor_cycles_per_second(team_size, games * cycles)),
     }
 }

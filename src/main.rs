@@ -41,6 +41,9 @@ enum Command {
         /// Decision cycles per game.
         #[arg(long, default_value_t = 3000)]
         cycles: u32,
+        /// Runs per measurement; the fastest is reported.
+        #[arg(long, default_value_t = 3)]
+        repeats: u32,
     },
 }
 
@@ -155,6 +158,7 @@ fn real_main() -> Result<()> {
             sizes,
             games,
             cycles,
+            repeats,
         } => {
             println!("team size | sim cycles/s | rapier-only cycles/s | floor / sim");
             for n in sizes {
@@ -162,7 +166,7 @@ fn real_main() -> Result<()> {
                     (1..=11).contains(&n),
                     "--sizes: team size {n} is not in 1..=11"
                 );
-                let row = bench(n, games.max(1), cycles.max(1));
+                let row = bench(n, games.max(1), cycles.max(1), repeats);
                 println!(
                     "{:>9} | {:>12.0} | {:>20.0} | {:>5.2}x",
                     n,
