@@ -86,7 +86,7 @@ impl Plugin for SimPlugin {
             )
                 .chain(),
         );
-        // The decision sets only run when a cycle begins; every set is gated by the pause.
+        // The decision sets only run on the first physics step of a cycle.
         app.configure_sets(
             FixedUpdate,
             (
