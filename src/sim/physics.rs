@@ -1,8 +1,20 @@
 //! The one place rapier is configured: a fixed step equal to the decision clock's physics
-//! step, no gravity (a top-down pitch), and rapier's sets placed inside
-//! [`SimSystems::Physics`].
+//! step, no gravity (a top-down pitch), and only the bevy_rapier systems this world needs,
+//! placed inside [`SimSystems::Physics`].
+//!
+//! bevy_rapier's default setup runs some twenty systems every step (joints, character
+//! controllers, hierarchies, collider scale and material changes, despawn bookkeeping, mass
+//! write-back). Nothing here uses those: bodies are never parented, despawned, rescaled or
+//! re-shaped after spawning. The four syncing systems kept below cover what does change:
+//! new bodies and colliders (the first step), teleports (kick-off, re-placed balls) and the
+//! forces and velocities the actuation writes.
 
 use bevy::prelude::*;
+use bevy::transform::systems::sync_simple_transforms;
+use bevy_rapier2d::plugin::systems::{
+    apply_rigid_body_user_changes, init_colliders, init_rigid_bodies, step_simulation,
+    writeback_rigid_bodies,
+};
 use bevy_rapier2d::prelude::*;
 use bevy_rapier2d::rapier::dynamics::IntegrationParameters;
 
@@ -28,7 +40,8 @@ pub(super) fn plugin(app: &mut App) {
     app.add_plugins(
         RapierPhysicsPlugin::<NoUserData>::default()
             .with_custom_initialization(init)
-            .in_fixed_schedule(),
+            .in_fixed_schedule()
+            .with_default_system_setup(false),
     );
     app.configure_sets(
         FixedUpdate,
@@ -37,6 +50,23 @@ pub(super) fn plugin(app: &mut App) {
             PhysicsSet::StepSimulation,
             PhysicsSet::Writeback,
         )
+            .chain()
             .in_set(SimSystems::Physics),
+    );
+    // Same order as bevy_rapier's own SyncBackend chain, minus the systems with no work here.
+    app.add_systems(
+        FixedUpdate,
+        (
+            (
+                sync_simple_transforms,
+                init_rigid_bodies,
+                init_colliders,
+                apply_rigid_body_user_changes,
+            )
+                .chain()
+                .in_set(PhysicsSet::SyncBackend),
+            step_simulation::<NoUserData>.in_set(PhysicsSet::StepSimulation),
+            writeback_rigid_bodies.in_set(PhysicsSet::Writeback),
+        ),
     );
 }
