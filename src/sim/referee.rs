@@ -173,16 +173,10 @@ fn read_contacts(
                     .collisions
                     .push((ta.translation.truncate() + tb.translation.truncate()) / 2.0);
             }
-            (Ok((r, _)), Err(_)) if balls.contains(b) => {
-                register_touch(
-                    &mut tracker,
-                    &mut stats,
-                    r.id,
-                    state.step,
-                    config.steps_per_cycle,
-                );
-            }
-            (Err(_), Ok((r, _))) if balls.contains(a) => {
+            // A robot and the ball, in either order.
+            (Ok((r, _)), Err(_)) | (Err(_), Ok((r, _)))
+                if balls.contains(a) || balls.contains(b) =>
+            {
                 register_touch(
                     &mut tracker,
                     &mut stats,
