@@ -58,6 +58,9 @@ pub struct LearnConfig {
     /// the paper's all-zero start. A tried action must beat it to be played greedily, and
     /// the Boltzmann choice leans on it until the neutral action's own first update.
     pub neutral_prior: f32,
+    /// Use each row's current max for v(i(t+1)) in the backup instead of the value stored in
+    /// the history (false: the paper's equation 3 reading). See [`backup`].
+    pub fresh_v: bool,
     /// A chosen action is held for up to this many decision cycles while the robot's level
     /// stays the same (1: a new choice every cycle, as in the paper). Each choice is one
     /// history entry.
@@ -76,6 +79,7 @@ impl Default for LearnConfig {
             phase_games: 20,
             greedy_pessimism: 0.3,
             neutral_prior: 0.1,
+            fresh_v: false,
             hold_cycles: 1,
         }
     }
@@ -259,6 +263,12 @@ impl History {
 }
 
 /// The trial-end backup of equations 4 and 5 over `history`, applied to `table`.
+///
+/// With `fresh_v`, `v(i(t+1))` is the row's max *now*, after the entry for t+1 has been
+/// updated in this same backward walk, instead of the max stored when the entry was made
+/// (the paper's reading): the reward then reaches back through the whole list in one trial,
+/// and a small λ estimates the value of acting greedily rather than of the exploration that
+/// produced the list.
 pub fn backup(
     table: &mut QTable,
     history: &History,
@@ -266,6 +276,7 @@ pub fn backup(
     alpha: f32,
     gamma: f32,
     lambda: f32,
+    fresh_v: bool,
 ) {
     let mut target = reward;
     let mut next_v = 0.0;
@@ -274,7 +285,11 @@ pub fn backup(
             target = gamma * (lambda * target + (1.0 - lambda) * next_v);
         }
         table.update(e.row as usize, e.action as usize, target, alpha);
-        next_v = e.v;
+        next_v = if fresh_v {
+            table.max(e.row as usize)
+        } else {
+            e.v
+        };
     }
 }
 
@@ -334,7 +349,7 @@ pub fn greedy(q: &[f32]) -> usize {
 
 /// The greedy action among the actions that have been tried (`counts > 0`), ranked by the
 /// pessimistic value `Q − pessimism / √n`, ties to the lowest index; `default` (if given)
-/// competes with its plain value even when untried, and wins ties. `None` when nothing was
+/// competes with its plain value, tried or not, and wins ties. `None` when nothing was
 /// tried and there is no default.
 ///
 /// A plain argmax over a partly-explored row is not a policy: untried actions sit at 0, so a
@@ -348,8 +363,10 @@ pub fn greedy_tried(
     default: Option<usize>,
     pessimism: f32,
 ) -> Option<usize> {
+    // The default is the baseline: it is not discounted, the others must beat it by more
+    // than their own uncertainty.
     let score = |i: usize| {
-        if Some(i) == default && counts[i] == 0 {
+        if Some(i) == default {
             q[i]
         } else {
             q[i] - pessimism / (counts[i].max(1) as f32).sqrt()
@@ -392,7 +409,7 @@ mod tests {
             });
         }
         let (gamma, lambda) = (0.9, 0.8);
-        backup(&mut t, &h, 1.0, 1.0, gamma, lambda);
+        backup(&mut t, &h, 1.0, 1.0, gamma, lambda, false);
         // t3: Q_new = R = 1.
         // t2: 0.9 (0.8·1 + 0.2·v(t3)=0.1)        = 0.9 · 0.82  = 0.738
         // t1: 0.9 (0.8·0.738 + 0.2·v(t2)=-0.4)   = 0.9 · 0.5104 = 0.45936
@@ -405,15 +422,15 @@ mod tests {
         // With alpha 0.25: the first update takes the return (step 1/1), the second averages
         // (step 1/2), from the fifth on the step is alpha.
         let mut t2 = QTable::new(4, 3);
-        backup(&mut t2, &h, 1.0, 0.25, gamma, lambda);
+        backup(&mut t2, &h, 1.0, 0.25, gamma, lambda, false);
         assert!(close(t2.row(3)[0], 1.0));
-        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda);
+        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda, false);
         assert!(close(t2.row(3)[0], 0.0));
         for _ in 0..2 {
-            backup(&mut t2, &h, 1.0, 0.25, gamma, lambda);
+            backup(&mut t2, &h, 1.0, 0.25, gamma, lambda, false);
         }
         assert!(close(t2.row(3)[0], 0.5), "mean of +1, -1, +1, +1");
-        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda);
+        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda, false);
         assert!(
             close(t2.row(3)[0], 0.125),
             "fifth update: 0.5 + 0.25 (-1 - 0.5)"
@@ -421,6 +438,29 @@ mod tests {
         assert_eq!(t2.counts(3)[0], 5);
         // Untouched entries stay zero.
         assert_eq!(t.row(0)[1], 0.0);
+    }
+
+    #[test]
+    fn fresh_v_uses_the_updated_row() {
+        // Two entries in one row; the newer gets R = 1 first, then the older's bootstrap sees
+        // that update (fresh) or the stale stored v = 0.
+        let mut h = History::new(10);
+        h.push(HistoryEntry {
+            row: 0,
+            action: 0,
+            v: 0.0,
+        });
+        h.push(HistoryEntry {
+            row: 0,
+            action: 1,
+            v: 0.0,
+        });
+        let mut stale = QTable::new(1, 2);
+        backup(&mut stale, &h, 1.0, 1.0, 0.5, 0.0, false);
+        assert!(close(stale.row(0)[0], 0.0));
+        let mut fresh = QTable::new(1, 2);
+        backup(&mut fresh, &h, 1.0, 1.0, 0.5, 0.0, true);
+        assert!(close(fresh.row(0)[0], 0.5), "0.5 · max(row) = 0.5 · 1");
     }
 
     #[test]
@@ -437,7 +477,7 @@ mod tests {
             action: 0,
             v: 0.0,
         });
-        backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0);
+        backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0, false);
         assert!(close(t.row(1)[0], -1.0));
         assert!(close(t.row(0)[0], -0.5));
     }
@@ -523,6 +563,11 @@ mod tests {
         let q = [0.5, 0.3];
         assert_eq!(greedy_tried(&q, &[1, 100], None, 0.0), Some(0));
         assert_eq!(greedy_tried(&q, &[1, 100], None, 0.3), Some(1));
+        // The default is the baseline, not discounted even once tried: a well-tried action
+        // must beat it by more than its own uncertainty.
+        let q = [0.10, 0.15];
+        assert_eq!(greedy_tried(&q, &[1, 9], Some(0), 0.3), Some(0));
+        assert_eq!(greedy_tried(&q, &[1, 900], Some(0), 0.3), Some(1));
     }
 
     #[test]

@@ -50,6 +50,7 @@ fn learn_at_trial_end(
                 l.alpha,
                 l.gamma,
                 l.lambda,
+                l.fresh_v,
             );
         }
         learner.history.clear();
