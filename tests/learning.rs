@@ -34,7 +34,7 @@ fn train_then_eval(size: usize, blue: TeamKind, eval_games: u32) -> (Vec<CurveRo
 
 #[test]
 fn trained_aspl_beats_random_at_1v1_and_its_curve_rises() {
-    // Measured (release build, same seeds): trained 185 : 36; goals per 50 training games
+    // Measured (release build, same seeds): trained 204 : 25; goals per 50 training games
     // 67, 109, 117, 130, 171, 150.
     let (curve, b, y) = train_then_eval(1, TeamKind::Aspl, 40);
     assert!(
@@ -50,7 +50,7 @@ fn trained_aspl_beats_random_at_1v1_and_its_curve_rises() {
 
 #[test]
 fn trained_aspl_beats_random_at_5v5() {
-    // Measured (release build, same seeds): trained 119 : 39, untrained 124 : 32.
+    // Measured (release build, same seeds): trained 125 : 39, untrained 124 : 32.
     let (_, b, y) = train_then_eval(5, TeamKind::Aspl, 100);
     assert!(
         2 * b >= 3 * y && b >= y + 25,
