@@ -336,17 +336,6 @@ pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32, weights: &mut Vec<f32>) ->
     weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
 }
 
-/// The greedy action of `q`: the argmax, ties to the lowest index.
-pub fn greedy(q: &[f32]) -> usize {
-    let mut best = 0;
-    for (i, &x) in q.iter().enumerate() {
-        if x.total_cmp(&q[best]).is_gt() {
-            best = i;
-        }
-    }
-    best
-}
-
 /// The greedy action among the actions that have been tried (`counts > 0`), ranked by the
 /// pessimistic value `Q − pessimism / √n`, ties to the lowest index; `default` (if given)
 /// competes with its plain value, tried or not, and wins ties. `None` when nothing was
@@ -525,7 +514,7 @@ mod tests {
         for u in [0.0, 0.3, 0.7, 0.999_999] {
             assert_eq!(boltzmann_sample(&q, 1.0e4, u, &mut w), 1);
         }
-        assert_eq!(greedy(&q), 1);
+        assert_eq!(greedy_tried(&q, &[1; 4], None, 0.0), Some(1));
     }
 
     #[test]
@@ -572,8 +561,8 @@ mod tests {
 
     #[test]
     fn greedy_ties_go_to_the_lowest_index() {
-        assert_eq!(greedy(&[0.0, 0.0, 0.0]), 0);
-        assert_eq!(greedy(&[-1.0, 2.0, 2.0]), 1);
+        assert_eq!(greedy_tried(&[0.0, 0.0, 0.0], &[1; 3], None, 0.0), Some(0));
+        assert_eq!(greedy_tried(&[-1.0, 2.0, 2.0], &[1; 3], None, 0.0), Some(1));
     }
 
     #[test]
