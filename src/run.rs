@@ -305,6 +305,11 @@ fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) ->
 /// Plays the games of `opts` without writing anything.
 pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
     let loaded = prepare(opts)?;
+    play(opts, loaded)
+}
+
+/// Plays the games of `opts`, starting from the already loaded policies.
+fn play(opts: &RunOptions, loaded: [Option<TeamPolicy>; 2]) -> Result<RunResult, RunError> {
     let c = &opts.config;
     let mut app = headless_app(c.clone())?;
     {
@@ -385,9 +390,9 @@ pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
 /// Plays the games of `opts` and writes the run folder.
 pub fn run(opts: &RunOptions) -> Result<RunResult, RunError> {
     // Check everything that can fail before the first file is touched.
-    prepare(opts)?;
+    let loaded = prepare(opts)?;
     claim_out(&opts.out, opts.force)?;
-    let result = simulate(opts)?;
+    let result = play(opts, loaded)?;
     let mut csv_out = csv::Writer::from_writer(Vec::new());
     for row in &result.curve {
         csv_out

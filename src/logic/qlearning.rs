@@ -382,21 +382,20 @@ mod tests {
         (a - b).abs() < 1e-6
     }
 
+    /// A history of `(row, action, v)` entries, oldest first.
+    fn history(entries: &[(u32, u16, f32)]) -> History {
+        let mut h = History::new(100);
+        for &(row, action, v) in entries {
+            h.push(HistoryEntry { row, action, v });
+        }
+        h
+    }
+
     #[test]
     fn backup_of_a_hand_worked_history() {
         // Four entries in four different rows, stored v = 0.5, 0.2, -0.4, 0.1 (oldest first).
         let mut t = QTable::new(4, 3);
-        let mut h = History::new(100);
-        for (row, (action, v)) in [(0, 0.5), (2, 0.2), (1, -0.4), (0, 0.1)]
-            .into_iter()
-            .enumerate()
-        {
-            h.push(HistoryEntry {
-                row: row as u32,
-                action,
-                v,
-            });
-        }
+        let h = history(&[(0, 0, 0.5), (1, 2, 0.2), (2, 1, -0.4), (3, 0, 0.1)]);
         let (gamma, lambda) = (0.9, 0.8);
         backup(&mut t, &h, 1.0, 1.0, gamma, lambda, false);
         // t3: Q_new = R = 1.
@@ -433,17 +432,7 @@ mod tests {
     fn fresh_v_uses_the_updated_row() {
         // Two entries in one row; the newer gets R = 1 first, then the older's bootstrap sees
         // that update (fresh) or the stale stored v = 0.
-        let mut h = History::new(10);
-        h.push(HistoryEntry {
-            row: 0,
-            action: 0,
-            v: 0.0,
-        });
-        h.push(HistoryEntry {
-            row: 0,
-            action: 1,
-            v: 0.0,
-        });
+        let h = history(&[(0, 0, 0.0), (0, 1, 0.0)]);
         let mut stale = QTable::new(1, 2);
         backup(&mut stale, &h, 1.0, 1.0, 0.5, 0.0, false);
         assert!(close(stale.row(0)[0], 0.0));
@@ -455,17 +444,7 @@ mod tests {
     #[test]
     fn negative_reward_propagates_back() {
         let mut t = QTable::new(2, 1);
-        let mut h = History::new(10);
-        h.push(HistoryEntry {
-            row: 0,
-            action: 0,
-            v: 0.0,
-        });
-        h.push(HistoryEntry {
-            row: 1,
-            action: 0,
-            v: 0.0,
-        });
+        let h = history(&[(0, 0, 0.0), (1, 0, 0.0)]);
         backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0, false);
         assert!(close(t.row(1)[0], -1.0));
         assert!(close(t.row(0)[0], -0.5));

@@ -44,12 +44,19 @@ fn apply_actions(
     >,
     mut positions: Local<Vec<(RobotId, Vec2)>>,
 ) {
+    // Receivers' positions are only read by a pass, so the snapshot is only taken when one
+    // may be played this step (this system runs at every physics step).
     positions.clear();
-    positions.extend(
-        robots
-            .iter()
-            .map(|(r, t, ..)| (r.id, t.translation.truncate())),
-    );
+    let pass_possible = robots.iter().any(|(.., chosen, _, _)| {
+        chosen.level == Level::Pass && (state.decision_step || !chosen.kicked)
+    });
+    if pass_possible {
+        positions.extend(
+            robots
+                .iter()
+                .map(|(r, t, ..)| (r.id, t.translation.truncate())),
+        );
+    }
     let ball_pos = ball.0.translation.truncate();
     let p = &config.robot;
     let cycle_s = config.steps_per_cycle as f32 * config.dt();
