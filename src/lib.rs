@@ -8,8 +8,13 @@
 //! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
 //! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
+//! - [`front`]: the app's model of a running match (no window), and `app` (feature `gui`):
+//!   the desktop and browser app around it.
 
+#[cfg(feature = "gui")]
+pub mod app;
 pub mod bench;
+pub mod front;
 pub mod logic;
 pub mod run;
 pub mod sim;

@@ -1,4 +1,5 @@
-//! The `aspl-soccer` command line: train, evaluate, print the default config, benchmark.
+//! The `aspl-soccer` command line: with no subcommand the desktop app (feature `gui`);
+//! otherwise train, evaluate, print the default config, benchmark.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,10 +13,77 @@ use aspl_soccer::run::{RunOptions, run};
 
 /// Robot soccer with Action Selection Priority Levels and Q-learning.
 #[derive(Parser)]
-#[command(version, about)]
+#[command(version, about, args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    #[command(flatten)]
+    app: AppArgs,
+}
+
+/// The desktop app's flags (used when no subcommand is given).
+#[derive(Args)]
+struct AppArgs {
+    /// Start with this many robots per team (1 to 11) instead of 5.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=11))]
+    team_size: Option<u8>,
+    /// Start at this speed: 1x, 4x, 16x or max.
+    #[arg(long, value_parser = ["1x", "4x", "16x", "max"])]
+    speed: Option<String>,
+    /// Turn every overlay on.
+    #[arg(long)]
+    all_overlays: bool,
+    /// Quit after this many frames and print the frame time and cycles per second.
+    #[arg(long)]
+    frames: Option<u32>,
+    /// Save a PNG screenshot of the window after --frames frames (default 120), then quit.
+    #[arg(long, value_name = "PNG")]
+    screenshot: Option<PathBuf>,
+    /// Window size in logical pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    window: Option<(u32, u32)>,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once('x')
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
+    let parse = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|n| (200..=8192).contains(n))
+            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from 200 to 8192"))
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+#[cfg(feature = "gui")]
+fn run_app(a: AppArgs) -> Result<()> {
+    use aspl_soccer::front::Speed;
+    let speed = a.speed.as_deref().map(|s| match s {
+        "4x" => Speed::X4,
+        "16x" => Speed::X16,
+        "max" => Speed::Max,
+        _ => Speed::X1,
+    });
+    let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
+        team_size: a.team_size.map(usize::from),
+        speed,
+        all_overlays: a.all_overlays,
+        frames: a.frames,
+        screenshot: a.screenshot,
+        size: a.window,
+    });
+    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
+    Ok(())
+}
+
+#[cfg(not(feature = "gui"))]
+fn run_app(_: AppArgs) -> Result<()> {
+    anyhow::bail!(
+        "this build has no desktop app (built without the `gui` feature); \
+         use a subcommand such as `train` (see --help)"
+    )
 }
 
 #[derive(Subcommand)]
@@ -149,7 +217,11 @@ fn print_run(opts: &RunOptions) -> Result<()> {
 }
 
 fn real_main() -> Result<()> {
-    match Cli::parse().command {
+    let cli = Cli::parse();
+    let Some(command) = cli.command else {
+        return run_app(cli.app);
+    };
+    match command {
         Command::Train(a) => print_run(&match_options(a, true)?)?,
         Command::Eval(a) => print_run(&match_options(a, false)?)?,
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),

@@ -174,6 +174,11 @@ fn train_writes_the_run_folder() {
 
 #[test]
 fn bad_flags_are_named() {
+    // The app's own flags are checked before any window opens.
+    fails_with(&["--team-size", "40"], &["--team-size", "40"]);
+    fails_with(&["--window", "big"], &["big", "WIDTHxHEIGHT"]);
+    fails_with(&["--window", "10x10"], &["10", "200 to 8192"]);
+    fails_with(&["--speed", "2x"], &["2x", "max"]);
     fails_with(&["train", "--team-size", "0"], &["--team-size", "0"]);
     fails_with(&["train", "--team-size", "40"], &["--team-size", "40"]);
     fails_with(

@@ -97,7 +97,11 @@ fn choose_actions(
     )>,
     mut weights: Local<Vec<f32>>,
 ) {
-    let beta = beta_at(&config.learning, state.game, control.total_games);
+    let beta = beta_at(
+        &config.learning,
+        control.games_before.saturating_add(state.game),
+        control.total_games,
+    );
     let pessimism = config.learning.greedy_pessimism;
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
         let team = robot.id.team;

@@ -22,6 +22,8 @@ mod sensing;
 mod spawn;
 mod world;
 
+pub use referee::learns_in_game;
+pub use sensing::pose;
 pub use world::*;
 
 /// One simulation step, in order. Rapier steps inside [`SimSystems::Physics`]. The four

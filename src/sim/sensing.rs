@@ -14,7 +14,7 @@ pub(super) fn plugin(app: &mut App) {
 /// Planar position and heading of a transform. Bodies only ever turn about z, so the
 /// heading is read straight off the quaternion (a full Euler decomposition costs more than a
 /// robot's whole decision).
-pub(super) fn pose(t: &Transform) -> (Vec2, f32) {
+pub fn pose(t: &Transform) -> (Vec2, f32) {
     let q = t.rotation;
     (t.translation.truncate(), 2.0 * q.z.atan2(q.w))
 }

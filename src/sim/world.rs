@@ -109,7 +109,7 @@ pub struct Learner {
 pub struct RobotRng(pub ChaCha8Rng);
 
 /// The action a human driver asks for (desktop app): a drive direction and a kick.
-#[derive(Component, Clone, Copy, Debug, Default)]
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct HumanCommand {
     /// Desired drive, unit length or zero.
     pub drive: Vec2,
@@ -150,6 +150,9 @@ pub struct LearnControl {
     pub total_games: u32,
     /// Per team: learning on (Boltzmann choice, backups) or off.
     pub learning: [bool; 2],
+    /// Games the policies were trained for before this run: β continues from there (the
+    /// desktop app resumes trained policies; the trainer starts at 0).
+    pub games_before: u32,
 }
 
 impl Default for LearnControl {
@@ -157,6 +160,7 @@ impl Default for LearnControl {
         LearnControl {
             total_games: 1000,
             learning: [true; 2],
+            games_before: 0,
         }
     }
 }

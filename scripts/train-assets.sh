@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Rebuilds the trained policies the app starts with (assets/policies/, compiled into the app):
+# 300 games of 3000 cycles, ASPL blue against pure-Q yellow, 5 v 5, seed 7.
+# Takes two to five minutes here. Rebuild the app afterwards: the files are compiled in.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=runs/assets
+cargo run --release --no-default-features -- train --team-size 5 --blue aspl --yellow q \
+  --games 300 --cycles 3000 --seed 7 --out "$out" --force --quiet
+mkdir -p assets/policies
+for team in blue yellow; do
+  # -n: no name or time stamp, so the same policy gives the same bytes.
+  gzip -9 -n -c "$out/$team.policy.json" > "assets/policies/$team.policy.json.gz.tmp"
+  mv "assets/policies/$team.policy.json.gz.tmp" "assets/policies/$team.policy.json.gz"
+done
+cp "$out/summary.json" assets/policies/summary.json
+echo "wrote assets/policies/{blue,yellow}.policy.json.gz and summary.json"

@@ -1,0 +1,383 @@
+//! The desktop (and browser) app: a window with the pitch, the overlays and the egui panel,
+//! around the [`Front`] that owns the running simulation.
+//!
+//! Each frame runs, in order ([`AppSystems`]): the keyboard and mouse become requests to the
+//! match; the match advances by the steps the speed asks for (at "max", as many as fit in the
+//! frame's budget); the view follows it; the panel draws in egui's pass. The simulation
+//! never waits for a frame and never reads the wall clock: the clock only decides how many
+//! of its steps a frame runs.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use bevy::prelude::*;
+use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
+use bevy::window::WindowResolution;
+use bevy_egui::EguiPlugin;
+
+use crate::front::{Front, RobotView, Speed, UiAction};
+use crate::logic::pitch::{Pitch, RobotId};
+
+mod input;
+mod ui;
+mod view;
+
+pub use view::{BALL_ORANGE, BLUE, PITCH_GREEN, YELLOW};
+
+/// How the app starts (the command line's flags without a subcommand).
+#[derive(Clone, Debug, Default)]
+pub struct AppOptions {
+    /// Robots per team, instead of the default 5 (1 to 11).
+    pub team_size: Option<usize>,
+    /// Start at this speed.
+    pub speed: Option<Speed>,
+    /// Turn every overlay on.
+    pub all_overlays: bool,
+    /// Quit after this many frames, printing the frame-time and cycles-per-second figures.
+    pub frames: Option<u32>,
+    /// Save a PNG screenshot of the window at the last frame (with `frames`, default 120).
+    pub screenshot: Option<PathBuf>,
+    /// Window size in logical pixels.
+    pub size: Option<(u32, u32)>,
+}
+
+/// The app's frame, in order.
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AppSystems {
+    /// Keyboard and mouse become requests to the match.
+    Input,
+    /// The match advances.
+    Simulate,
+    /// The sprites follow; the overlays are drawn.
+    View,
+    /// Frame counting, screenshots, quitting.
+    Record,
+}
+
+/// Which overlays are drawn.
+#[derive(Resource, Clone, Debug)]
+pub struct Overlays {
+    /// Each robot's level as a coloured ring.
+    pub levels: bool,
+    /// Shirt numbers and level numbers.
+    pub labels: bool,
+    /// The selected robot's four potentials and its drive direction.
+    pub field: bool,
+    /// View-range circles.
+    pub view_range: bool,
+    /// The ball's recent trail.
+    pub trail: bool,
+    /// Kicks and passes as short-lived arrows.
+    pub kicks: bool,
+    /// Collisions, flashed where they happen.
+    pub collisions: bool,
+}
+
+impl Overlays {
+    fn all() -> Overlays {
+        Overlays {
+            levels: true,
+            labels: true,
+            field: true,
+            view_range: true,
+            trail: true,
+            kicks: true,
+            collisions: true,
+        }
+    }
+}
+
+impl Default for Overlays {
+    /// Everything but the view ranges, which cover most of the pitch at 5 v 5.
+    fn default() -> Self {
+        Overlays {
+            levels: true,
+            labels: true,
+            field: true,
+            view_range: false,
+            trail: true,
+            kicks: true,
+            collisions: true,
+        }
+    }
+}
+
+/// The panel's width in logical pixels (the view fits the pitch into the rest).
+#[derive(Resource, Clone, Copy, Debug)]
+pub struct PanelWidth(pub f32);
+
+/// What the view and the panel draw this frame, read once from the match.
+#[derive(Resource, Clone, Debug)]
+pub struct ViewCache {
+    /// Every robot.
+    pub robots: Vec<RobotView>,
+    /// The ball.
+    pub ball: Vec2,
+    /// The pitch.
+    pub pitch: Pitch,
+    /// Frames drawn.
+    pub frame: u64,
+}
+
+/// Frame-time and speed figures, printed at the end of a `--frames` run.
+#[derive(Resource, Clone, Debug, Default)]
+pub struct FrameStats {
+    /// Frames drawn.
+    pub frames: u32,
+    /// Frame times (s), after the first 10 frames.
+    pub frame_times: Vec<f32>,
+    /// Physics steps run after the first 10 frames.
+    pub steps: u64,
+    /// Wall time covered by `frame_times`.
+    pub seconds: f64,
+    /// Steps run in the last frame.
+    pub last_steps: u32,
+    /// Time the last frame spent outside the simulation (drawing, the panel), smoothed (s).
+    pub overhead: f32,
+    /// Time the simulation took last frame (s).
+    pub last_sim: f32,
+    /// Decision cycles per second over the last second, for the panel.
+    pub cycles_per_second: f32,
+    window: (f64, u64),
+}
+
+#[derive(Resource, Clone, Debug, Default)]
+struct Capture {
+    frames: Option<u32>,
+    screenshot: Option<PathBuf>,
+    requested: bool,
+    saved: Option<Result<(), String>>,
+}
+
+/// Runs the app until its window closes (or `--frames` are done).
+pub fn run(options: AppOptions) -> AppExit {
+    let mut front = Front::with_embedded_policies();
+    if let Some(n) = options.team_size {
+        front.apply(UiAction::SetTeamSize(n));
+    }
+    if let Some(s) = options.speed {
+        front.apply(UiAction::SetSpeed(s));
+    }
+    let (w, h) = options.size.unwrap_or((1280, 800));
+    let mut app = App::new();
+    app.add_plugins(
+        DefaultPlugins
+            .set(WindowPlugin {
+                primary_window: Some(Window {
+                    title: "aspl-soccer".into(),
+                    resolution: WindowResolution::new(w, h),
+                    fit_canvas_to_parent: true,
+                    canvas: Some("#bevy".into()),
+                    ..default()
+                }),
+                ..default()
+            })
+            .set(AssetPlugin {
+                meta_check: bevy::asset::AssetMetaCheck::Never,
+                ..default()
+            }),
+    );
+    app.add_plugins(EguiPlugin::default());
+    app.insert_resource(ClearColor(Color::srgb(0.08, 0.09, 0.10)));
+    let cache = ViewCache {
+        robots: front.robots(),
+        ball: front.ball(),
+        pitch: front.pitch(),
+        frame: 0,
+    };
+    app.insert_non_send(front)
+        .insert_resource(cache)
+        .insert_resource(if options.all_overlays {
+            Overlays::all()
+        } else {
+            Overlays::default()
+        })
+        .insert_resource(PanelWidth(0.0))
+        .init_resource::<FrameStats>()
+        .insert_resource(Capture {
+            frames: options.frames.or(options.screenshot.as_ref().map(|_| 120)),
+            screenshot: options.screenshot,
+            ..default()
+        });
+    app.configure_sets(
+        Update,
+        (
+            AppSystems::Input,
+            AppSystems::Simulate,
+            AppSystems::View,
+            AppSystems::Record,
+        )
+            .chain(),
+    );
+    app.add_plugins((input::plugin, view::plugin, ui::plugin));
+    app.add_systems(
+        Update,
+        (
+            simulate.in_set(AppSystems::Simulate),
+            record_frame.in_set(AppSystems::Record),
+        ),
+    );
+    app.add_observer(save_screenshot);
+    app.run()
+}
+
+/// Advances the match by this frame's share and refreshes the view cache. At "max" the
+/// budget is at least 1.25 times what the rest of the frame costs, so drawing takes less
+/// than half of the time; at a fixed speed it only stops a slow frame from snowballing.
+fn simulate(
+    time: Res<Time<Real>>,
+    mut front: NonSendMut<Front>,
+    mut cache: ResMut<ViewCache>,
+    mut stats: ResMut<FrameStats>,
+) {
+    front.sync_live();
+    let frame = time.delta_secs();
+    let overhead = (frame - stats.last_sim).max(0.0);
+    stats.overhead = if stats.overhead == 0.0 {
+        overhead
+    } else {
+        0.9 * stats.overhead + 0.1 * overhead
+    };
+    let budget = if front.speed == Speed::Max {
+        // 60 fps when drawing is cheap; when it is not (software rendering), the
+        // simulation still gets more of the frame than the drawing does.
+        (1.0 / 60.0 - stats.overhead)
+            .max(1.25 * stats.overhead)
+            .clamp(0.004, 0.2)
+    } else {
+        0.05
+    };
+    let started = bevy::platform::time::Instant::now();
+    let steps = front.advance(time.delta(), Duration::from_secs_f32(budget));
+    stats.last_sim = started.elapsed().as_secs_f32();
+    stats.last_steps = steps;
+    let per_cycle = u64::from(front.config().steps_per_cycle);
+    stats.window.0 += f64::from(frame);
+    stats.window.1 += u64::from(steps);
+    if stats.window.0 >= 1.0 {
+        stats.cycles_per_second = (stats.window.1 / per_cycle) as f32 / stats.window.0 as f32;
+        stats.window = (0.0, 0);
+    }
+    cache.robots = front.robots();
+    cache.ball = front.ball();
+    cache.pitch = front.pitch();
+    cache.frame += 1;
+}
+
+fn record_frame(
+    mut commands: Commands,
+    time: Res<Time<Real>>,
+    front: NonSend<Front>,
+    mut stats: ResMut<FrameStats>,
+    mut capture: ResMut<Capture>,
+    mut exit: MessageWriter<AppExit>,
+) {
+    stats.frames += 1;
+    if stats.frames > 10 {
+        let dt = time.delta_secs();
+        stats.frame_times.push(dt);
+        stats.seconds += f64::from(dt);
+        stats.steps += u64::from(stats.last_steps);
+    }
+    let Some(limit) = capture.frames else { return };
+    if stats.frames < limit {
+        return;
+    }
+    if let Some(path) = capture.screenshot.clone() {
+        if !capture.requested {
+            capture.requested = true;
+            commands.spawn(Screenshot::primary_window());
+            info!("screenshot requested for {}", path.display());
+        }
+        match capture.saved.take() {
+            None => {
+                // The capture arrives a few frames later; give up after 10 s of frames.
+                if stats.frames > limit + 600 {
+                    error!("no screenshot arrived");
+                    exit.write(AppExit::error());
+                }
+                return;
+            }
+            Some(Err(e)) => {
+                error!("{e}");
+                exit.write(AppExit::error());
+                return;
+            }
+            Some(Ok(())) => {}
+        }
+    }
+    print_stats(&stats, &front);
+    exit.write(AppExit::Success);
+}
+
+fn print_stats(stats: &FrameStats, front: &Front) {
+    let mut t = stats.frame_times.clone();
+    t.sort_by(f32::total_cmp);
+    let mean = if t.is_empty() {
+        0.0
+    } else {
+        t.iter().sum::<f32>() / t.len() as f32
+    };
+    let p95 = t.get(t.len() * 95 / 100).copied().unwrap_or(0.0);
+    let cycles = stats.steps as f64 / f64::from(front.config().steps_per_cycle);
+    println!(
+        "frames {} | team size {} | speed {} | mean frame {:.1} ms | p95 {:.1} ms | {:.0} cycles/s",
+        stats.frames,
+        front.config().blue.size,
+        front.speed.label(),
+        mean * 1000.0,
+        p95 * 1000.0,
+        if stats.seconds > 0.0 {
+            cycles / stats.seconds
+        } else {
+            0.0
+        }
+    );
+}
+
+/// Saves the `--screenshot` (written to a temporary file and renamed).
+fn save_screenshot(captured: On<ScreenshotCaptured>, mut capture: ResMut<Capture>) {
+    let Some(path) = capture.screenshot.clone() else {
+        return;
+    };
+    let result = captured
+        .image
+        .clone()
+        .try_into_dynamic()
+        .map_err(|e| format!("screenshot: {e}"))
+        .and_then(|img| {
+            let rgb = img.to_rgb8();
+            let mut bytes = Vec::new();
+            let mut encoder = png::Encoder::new(&mut bytes, rgb.width(), rgb.height());
+            encoder.set_color(png::ColorType::Rgb);
+            encoder.set_depth(png::BitDepth::Eight);
+            encoder
+                .write_header()
+                .and_then(|mut w| w.write_image_data(rgb.as_raw()))
+                .map_err(|e| format!("screenshot: {e}"))?;
+            crate::run::write_atomic(&path, &bytes).map_err(|e| e.to_string())
+        });
+    if result.is_ok() {
+        info!("saved {}", path.display());
+    }
+    capture.saved = Some(result);
+}
+
+/// The primary window's cursor on the pitch (m), if it is over the view.
+pub(crate) fn cursor_on_pitch(
+    window: &Window,
+    camera: (&Camera, &GlobalTransform),
+) -> Option<Vec2> {
+    let cursor = window.cursor_position()?;
+    camera.0.viewport_to_world_2d(camera.1, cursor).ok()
+}
+
+/// The robot under `at`, if any.
+pub(crate) fn robot_at(robots: &[RobotView], at: Vec2) -> Option<RobotId> {
+    robots
+        .iter()
+        .map(|r| (r.id, r.pos.distance(at)))
+        .filter(|&(_, d)| d < 0.07)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(id, _)| id)
+}

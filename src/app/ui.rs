@@ -1,0 +1,688 @@
+//! The egui side panel (match, weights, learning, live plots, robot inspector, files), the
+//! labels drawn over the pitch, and the help overlay. The panel only sends [`UiAction`]s to
+//! the [`Front`] and edits its draft config.
+
+use bevy::prelude::*;
+use bevy_egui::{EguiContexts, EguiPrimaryContextPass, egui};
+use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
+
+use super::input::{HelpOpen, KEYS};
+use super::view::{level_color, team_color};
+use super::{FrameStats, Overlays, PanelWidth, ViewCache};
+use crate::front::{Front, Speed, UiAction};
+use crate::logic::aspl::{DP, FP, LEVELS, Level};
+use crate::logic::config::TeamKind;
+use crate::logic::pitch::Team;
+use crate::sim::GameReport;
+
+/// Team sizes the panel offers.
+const TEAM_SIZES: [usize; 4] = [1, 3, 5, 11];
+/// Games per point of the learning curves (the paper's block).
+const BLOCK: usize = 20;
+
+/// The panel's own state: file paths being typed, the seed field.
+#[derive(Resource, Clone, Debug)]
+pub struct PanelState {
+    config_path: String,
+    policy_paths: [String; 2],
+    seed_text: String,
+}
+
+impl Default for PanelState {
+    fn default() -> Self {
+        PanelState {
+            config_path: "aspl-soccer.ron".into(),
+            policy_paths: ["blue.policy.json".into(), "yellow.policy.json".into()],
+            seed_text: String::new(),
+        }
+    }
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<PanelState>();
+    // The panel first: the labels and help draw over the space it leaves.
+    app.add_systems(EguiPrimaryContextPass, (panel, labels, help).chain());
+}
+
+fn to_egui(c: Color) -> egui::Color32 {
+    let s = c.to_srgba();
+    egui::Color32::from_rgba_unmultiplied(
+        (s.red * 255.0) as u8,
+        (s.green * 255.0) as u8,
+        (s.blue * 255.0) as u8,
+        (s.alpha * 255.0) as u8,
+    )
+}
+
+fn panel(
+    mut contexts: EguiContexts,
+    mut front: NonSendMut<Front>,
+    mut state: ResMut<PanelState>,
+    mut overlays: ResMut<Overlays>,
+    mut width: ResMut<PanelWidth>,
+    mut help: ResMut<HelpOpen>,
+    stats: Res<FrameStats>,
+) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    let mut root = egui::Ui::new(
+        ctx.clone(),
+        "root".into(),
+        egui::UiBuilder::new()
+            .layer_id(egui::LayerId::background())
+            .max_rect(ctx.viewport_rect()),
+    );
+    let response = egui::Panel::right("panel")
+        .resizable(true)
+        .default_size(380.0)
+        .show(&mut root, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                header(ui, &mut front, &stats, &mut help);
+                egui::CollapsingHeader::new("Match")
+                    .default_open(true)
+                    .show(ui, |ui| match_section(ui, &mut front, &mut state));
+                egui::CollapsingHeader::new("Overlays")
+                    .default_open(false)
+                    .show(ui, |ui| overlay_section(ui, &mut overlays));
+                egui::CollapsingHeader::new("Weights and rule ε")
+                    .default_open(false)
+                    .show(ui, |ui| weights_section(ui, &mut front));
+                egui::CollapsingHeader::new("Learning")
+                    .default_open(false)
+                    .show(ui, |ui| learning_section(ui, &mut front));
+                egui::CollapsingHeader::new("Live plots")
+                    .default_open(true)
+                    .show(ui, |ui| plots_section(ui, &front));
+                egui::CollapsingHeader::new("Robot inspector")
+                    .default_open(true)
+                    .show(ui, |ui| inspector_section(ui, &mut front));
+                egui::CollapsingHeader::new("Files")
+                    .default_open(false)
+                    .show(ui, |ui| files_section(ui, &mut front, &mut state));
+            });
+        });
+    let w = response.response.rect.width();
+    if (width.0 - w).abs() > 0.5 {
+        width.0 = w;
+    }
+    Ok(())
+}
+
+fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut HelpOpen) {
+    let s = front.state().clone();
+    let c = front.config().clone();
+    ui.horizontal(|ui| {
+        ui.heading("aspl-soccer");
+        if ui.small_button("F1 help").clicked() {
+            help.0 = !help.0;
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.colored_label(
+            to_egui(team_color(Team::Blue)),
+            format!("Blue ({}) {}", c.blue.kind, s.score[0]),
+        );
+        ui.label(":");
+        ui.colored_label(
+            to_egui(team_color(Team::Yellow)),
+            format!("{} ({}) Yellow", s.score[1], c.yellow.kind),
+        );
+    });
+    ui.label(format!(
+        "game {} · cycle {}/{} · {:.0} cycles/s · {} steps last frame",
+        s.game + 1,
+        s.cycle,
+        c.cycles_per_game,
+        stats.cycles_per_second,
+        stats.last_steps
+    ));
+    if let Some(m) = &front.message {
+        let color = if m.error {
+            egui::Color32::from_rgb(255, 110, 110)
+        } else {
+            egui::Color32::from_rgb(140, 220, 140)
+        };
+        ui.colored_label(color, &m.text);
+    }
+}
+
+fn kind_combo(ui: &mut egui::Ui, front: &mut Front, team: Team) {
+    let mut kind = front.config().team(team).kind;
+    egui::ComboBox::from_id_salt(("kind", team.index()))
+        .selected_text(kind.name())
+        .show_ui(ui, |ui| {
+            for k in TeamKind::ALL {
+                ui.selectable_value(&mut kind, k, k.name());
+            }
+        });
+    if kind != front.config().team(team).kind {
+        front.apply(UiAction::SetKind(team, kind));
+    }
+}
+
+fn match_section(ui: &mut egui::Ui, front: &mut Front, state: &mut PanelState) {
+    ui.horizontal(|ui| {
+        ui.label("Team size");
+        let size = front.config().blue.size;
+        for n in TEAM_SIZES {
+            if ui.selectable_label(size == n, n.to_string()).clicked() && size != n {
+                front.apply(UiAction::SetTeamSize(n));
+            }
+        }
+    });
+    egui::Grid::new("kinds").show(ui, |ui| {
+        for team in Team::BOTH {
+            ui.colored_label(to_egui(team_color(team)), team.name());
+            kind_combo(ui, front, team);
+            let mut on = front.learning(team);
+            let learns = front.config().team(team).kind.learns();
+            if ui
+                .add_enabled(learns, egui::Checkbox::new(&mut on, "train live"))
+                .changed()
+            {
+                front.apply(UiAction::SetLearning(team, on));
+            }
+            ui.end_row();
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("New game").clicked() {
+            front.apply(UiAction::NewGame);
+        }
+        let label = if front.paused { "Run" } else { "Pause" };
+        if ui.button(label).clicked() {
+            let p = !front.paused;
+            front.apply(UiAction::SetPaused(p));
+        }
+        if ui.button("Step cycle").clicked() {
+            front.apply(UiAction::StepCycle);
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Speed");
+        for s in Speed::ALL {
+            if ui.selectable_label(front.speed == s, s.label()).clicked() {
+                front.apply(UiAction::SetSpeed(s));
+            }
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Seed");
+        if state.seed_text.is_empty() {
+            state.seed_text = front.config().seed.to_string();
+        }
+        let r = ui.add(egui::TextEdit::singleline(&mut state.seed_text).desired_width(120.0));
+        if ui.button("Apply").clicked()
+            || (r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)))
+        {
+            match state.seed_text.trim().parse::<u64>() {
+                Ok(seed) => front.apply(UiAction::SetSeed(seed)),
+                Err(_) => {
+                    front.message = Some(crate::front::Message {
+                        text: format!("seed `{}` is not a whole number", state.seed_text),
+                        error: true,
+                    });
+                }
+            }
+        }
+    });
+    if front.draft != *front.config() && ui.button("Apply the draft config (new match)").clicked() {
+        front.apply(UiAction::Rebuild);
+    }
+}
+
+fn overlay_section(ui: &mut egui::Ui, o: &mut Overlays) {
+    ui.checkbox(&mut o.levels, "Level rings (L)");
+    ui.checkbox(&mut o.labels, "Numbers and levels");
+    ui.checkbox(&mut o.field, "Potential field of the selected robot (F)");
+    ui.checkbox(&mut o.view_range, "View ranges (V)");
+    ui.checkbox(&mut o.trail, "Ball trail (T)");
+    ui.checkbox(&mut o.kicks, "Kicks and passes (K)");
+    ui.checkbox(&mut o.collisions, "Collisions (C)");
+    ui.label("Levels:");
+    for level in Level::ALL {
+        ui.colored_label(
+            to_egui(level_color(level)),
+            format!("{} {}", level.number(), level.name()),
+        );
+    }
+}
+
+/// A slider with its default value marked beside it.
+fn slider(
+    ui: &mut egui::Ui,
+    value: &mut f32,
+    range: std::ops::RangeInclusive<f32>,
+    label: &str,
+    default: f32,
+) {
+    ui.horizontal(|ui| {
+        ui.add(egui::Slider::new(value, range).text(label));
+        let mark = if (*value - default).abs() < 1e-6 {
+            "= default"
+        } else {
+            "default"
+        };
+        if ui
+            .small_button(format!("{mark} {default}"))
+            .on_hover_text("reset to the default")
+            .clicked()
+        {
+            *value = default;
+        }
+    });
+}
+
+fn weights_section(ui: &mut egui::Ui, front: &mut Front) {
+    let d = crate::logic::field::PotentialWeights::default();
+    let w = &mut front.draft.potentials;
+    ui.label("Potential coefficients (paper: all 1)");
+    slider(ui, &mut w.opponent, 0.0..=5.0, "w_Q opponents", d.opponent);
+    slider(ui, &mut w.teammate, 0.0..=5.0, "w_T teammates", d.teammate);
+    slider(ui, &mut w.ball, 0.0..=5.0, "w_B ball", d.ball);
+    slider(ui, &mut w.goal, 0.0..=5.0, "w_G goal", d.goal);
+    let t0 = crate::logic::aspl::Thresholds::default();
+    let t = &mut front.draft.rule.thresholds;
+    ui.separator();
+    ui.label("Rule ε thresholds");
+    slider(
+        ui,
+        &mut t.possession_ar_b,
+        1.0..=100.0,
+        "possession AR_B ≥",
+        t0.possession_ar_b,
+    );
+    slider(
+        ui,
+        &mut t.shoot_ar_g,
+        0.1..=10.0,
+        "shoot AR_G ≥",
+        t0.shoot_ar_g,
+    );
+    slider(
+        ui,
+        &mut t.press_rp_q,
+        0.1..=20.0,
+        "pressed RP_Q ≥",
+        t0.press_rp_q,
+    );
+    slider(
+        ui,
+        &mut t.avoid_rp_q,
+        0.1..=30.0,
+        "avoid RP_Q ≥",
+        t0.avoid_rp_q,
+    );
+    slider(
+        ui,
+        &mut t.defensive_zone,
+        0.0..=1.0,
+        "defensive zone",
+        t0.defensive_zone,
+    );
+    slider(
+        ui,
+        &mut t.pass_margin,
+        0.0..=10.0,
+        "pass margin",
+        t0.pass_margin,
+    );
+    ui.horizontal(|ui| {
+        if ui.button("Reset weights").clicked() {
+            front.apply(UiAction::ResetWeights);
+        }
+        if ui.button("Reset rule ε").clicked() {
+            front.apply(UiAction::ResetRule);
+        }
+    });
+    ui.label("Changes take effect on the next decision cycle.");
+}
+
+fn learning_section(ui: &mut egui::Ui, front: &mut Front) {
+    let d = crate::logic::qlearning::LearnConfig::default();
+    let l = &mut front.draft.learning;
+    slider(ui, &mut l.alpha, 0.01..=1.0, "α", d.alpha);
+    slider(ui, &mut l.gamma, 0.0..=1.0, "γ", d.gamma);
+    slider(ui, &mut l.lambda, 0.01..=0.99, "λ", d.lambda);
+    slider(ui, &mut l.beta_start, 0.0..=100.0, "β start", d.beta_start);
+    slider(ui, &mut l.beta_end, 0.0..=200.0, "β end", d.beta_end);
+    ui.horizontal(|ui| {
+        ui.add(egui::Slider::new(&mut l.phase_games, 1..=100).text("phase (games)"));
+        ui.label(format!("default {}", d.phase_games));
+    });
+    ui.horizontal(|ui| {
+        ui.add(egui::Slider::new(&mut l.h_max, 1..=1000).text("H_max"));
+        ui.label(format!("default {} (new match)", d.h_max));
+    });
+    if ui.button("Reset learning").clicked() {
+        front.apply(UiAction::ResetLearning);
+    }
+    let robots = front.robots();
+    for team in Team::BOTH {
+        let learners: Vec<String> = robots
+            .iter()
+            .filter(|r| r.id.team == team && r.learning)
+            .map(|r| r.id.number.to_string())
+            .collect();
+        ui.colored_label(
+            to_egui(team_color(team)),
+            format!(
+                "{}: {}",
+                team.name(),
+                if !front.learning(team) {
+                    "not learning (greedy)".to_string()
+                } else if learners.is_empty() {
+                    "learning from the next game".to_string()
+                } else {
+                    format!("learning now: robot {}", learners.join(", "))
+                }
+            ),
+        );
+    }
+}
+
+/// Per block of `BLOCK` games (the last one partial): blue and yellow of `f`.
+fn blocks(log: &[GameReport], f: impl Fn(&GameReport, usize) -> f64) -> [Vec<[f64; 2]>; 2] {
+    let per_team = |team: usize| {
+        log.chunks(BLOCK)
+            .enumerate()
+            .map(|(i, c)| {
+                let x = (i * BLOCK + c.len()) as f64;
+                [x, c.iter().map(|g| f(g, team)).sum::<f64>()]
+            })
+            .collect()
+    };
+    [per_team(0), per_team(1)]
+}
+
+fn rate_blocks(
+    log: &[GameReport],
+    num: impl Fn(&GameReport, usize) -> u32,
+    den: impl Fn(&GameReport, usize) -> u32,
+) -> [Vec<[f64; 2]>; 2] {
+    let per_team = |team: usize| {
+        log.chunks(BLOCK)
+            .enumerate()
+            .filter_map(|(i, c)| {
+                let n: u32 = c.iter().map(|g| num(g, team)).sum();
+                let d: u32 = c.iter().map(|g| den(g, team)).sum();
+                (d > 0).then(|| {
+                    [
+                        (i * BLOCK + c.len()) as f64,
+                        100.0 * f64::from(n) / f64::from(d),
+                    ]
+                })
+            })
+            .collect()
+    };
+    [per_team(0), per_team(1)]
+}
+
+fn two_lines(ui: &mut egui::Ui, id: &str, y_label: &str, series: [Vec<[f64; 2]>; 2]) {
+    Plot::new(id)
+        .height(110.0)
+        .legend(Legend::default())
+        .x_axis_label("games")
+        .y_axis_label(y_label)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for team in Team::BOTH {
+                let pts = series[team.index()].clone();
+                plot.line(
+                    Line::new(team.name(), PlotPoints::from(pts)).color(to_egui(team_color(team))),
+                );
+            }
+        });
+}
+
+fn plots_section(ui: &mut egui::Ui, front: &Front) {
+    let log = front.log();
+    ui.label(format!(
+        "{} games played; points are blocks of {BLOCK} games (the last one partial).",
+        log.len()
+    ));
+    ui.label("Goals per block (the paper's figures 4 to 6)");
+    two_lines(
+        ui,
+        "goals",
+        "goals",
+        blocks(log, |g, t| f64::from(g.stats.teams[t].goals)),
+    );
+    ui.label("Shot success, % of shots");
+    two_lines(
+        ui,
+        "shots",
+        "%",
+        rate_blocks(
+            log,
+            |g, t| g.stats.teams[t].shots_scored,
+            |g, t| g.stats.teams[t].shots,
+        ),
+    );
+    ui.label("Pass success, % of passes");
+    two_lines(
+        ui,
+        "passes",
+        "%",
+        rate_blocks(
+            log,
+            |g, t| g.stats.teams[t].passes_completed,
+            |g, t| g.stats.teams[t].passes,
+        ),
+    );
+    ui.label("Own-team collisions per block");
+    two_lines(
+        ui,
+        "collisions",
+        "collisions",
+        blocks(log, |g, t| f64::from(g.stats.teams[t].collisions_own)),
+    );
+    ui.label("Q-table states visited");
+    let states = [0, 1].map(|t| {
+        log.iter()
+            .map(|g| [f64::from(g.game + 1), g.states_visited[t] as f64])
+            .collect::<Vec<_>>()
+    });
+    two_lines(ui, "states", "states", states);
+    ui.label("Levels chosen, % of decisions (all games and this one)");
+    let current = front.game_stats().clone();
+    Plot::new("levels")
+        .height(110.0)
+        .legend(Legend::default())
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for team in Team::BOTH {
+                let mut counts = current.teams[team.index()].levels;
+                for g in log {
+                    for (c, n) in counts.iter_mut().zip(g.stats.teams[team.index()].levels) {
+                        *c += n;
+                    }
+                }
+                let total = counts.iter().sum::<u64>().max(1) as f64;
+                let offset = if team == Team::Blue { -0.2 } else { 0.2 };
+                let bars = (0..LEVELS)
+                    .map(|i| {
+                        Bar::new((i + 1) as f64 + offset, 100.0 * counts[i] as f64 / total)
+                            .width(0.4)
+                    })
+                    .collect();
+                plot.bar_chart(BarChart::new(team.name(), bars).color(to_egui(team_color(team))));
+            }
+        });
+}
+
+fn heat(v: f32, lo: f32, hi: f32) -> egui::Color32 {
+    let t = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
+    let t = t.clamp(0.0, 1.0);
+    egui::Color32::from_rgb(
+        (40.0 + 200.0 * t) as u8,
+        (40.0 + 60.0 * (1.0 - t)) as u8,
+        (200.0 * (1.0 - t) + 30.0) as u8,
+    )
+}
+
+fn inspector_section(ui: &mut egui::Ui, front: &mut Front) {
+    let Some(id) = front.selected else {
+        ui.label("Click a robot to inspect it.");
+        return;
+    };
+    let Some(ins) = front.inspect(id) else {
+        ui.label("The selected robot is not on the pitch.");
+        return;
+    };
+    ui.colored_label(
+        to_egui(team_color(id.team)),
+        format!(
+            "{} {} ({}){}",
+            id.team.name(),
+            id.number,
+            ins.kind,
+            if ins.learning { ", learning" } else { "" }
+        ),
+    );
+    ui.label(format!(
+        "state {} = ball dist {}, ball bearing {}, opp. dist {}, opp. bearing {}, band {}, mate nearer {}",
+        ins.state, ins.parts[0], ins.parts[1], ins.parts[2], ins.parts[3], ins.parts[4], ins.parts[5]
+    ));
+    let p = ins.potentials;
+    ui.label(format!(
+        "RP_Q {:.2} · RP_T {:.2} · AR_B {:.2} · AR_G {:.2}",
+        p.rp_q, p.rp_t, p.ar_b, p.ar_g
+    ));
+    ui.colored_label(
+        to_egui(level_color(ins.level)),
+        format!("level {} {}", ins.level.number(), ins.level.name()),
+    );
+    let (Some(q), Some(probs), Some(counts)) = (ins.q, ins.probs, ins.counts) else {
+        ui.label("This kind keeps no Q-table.");
+        return;
+    };
+    ui.label(format!("Q-values of this level (rows: direction, columns: force), β = {:.1}; the chosen action is framed", ins.beta));
+    let (lo, hi) = q
+        .iter()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    egui::Grid::new("q").spacing([2.0, 2.0]).show(ui, |ui| {
+        ui.label("");
+        for f in FP {
+            ui.label(format!("F {f:.2}"));
+        }
+        ui.end_row();
+        for (d, offset) in DP.iter().enumerate() {
+            ui.label(format!("{:+.0}°", offset.to_degrees()));
+            for f in 0..FP.len() {
+                let a = d * FP.len() + f;
+                let text = egui::RichText::new(format!(
+                    "{:+.2}\n{:.0}% n{}",
+                    q[a],
+                    100.0 * probs[a],
+                    counts[a]
+                ))
+                .size(10.0)
+                .color(egui::Color32::WHITE);
+                let mut frame = egui::Frame::new()
+                    .fill(heat(q[a], lo, hi))
+                    .inner_margin(2.0);
+                if a == ins.action {
+                    frame = frame.stroke(egui::Stroke::new(2.0, egui::Color32::WHITE));
+                }
+                frame.show(ui, |ui| ui.label(text));
+            }
+            ui.end_row();
+        }
+    });
+}
+
+fn files_section(ui: &mut egui::Ui, front: &mut Front, state: &mut PanelState) {
+    ui.label("Config (RON)");
+    ui.text_edit_singleline(&mut state.config_path);
+    ui.horizontal(|ui| {
+        if ui.button("Load config").clicked() {
+            front.apply(UiAction::LoadConfig(state.config_path.clone().into()));
+        }
+        if ui.button("Save config").clicked() {
+            front.apply(UiAction::SaveConfig(state.config_path.clone().into()));
+        }
+    });
+    for team in Team::BOTH {
+        ui.colored_label(
+            to_egui(team_color(team)),
+            format!("{} policy (JSON, as `train` writes)", team.name()),
+        );
+        ui.text_edit_singleline(&mut state.policy_paths[team.index()]);
+        ui.horizontal(|ui| {
+            let path = state.policy_paths[team.index()].clone();
+            if ui.button("Load").clicked() {
+                front.apply(UiAction::LoadPolicy(team, path.clone().into()));
+            }
+            if ui.button("Save").clicked() {
+                front.apply(UiAction::SavePolicy(team, path.into()));
+            }
+            if ui.button("Forget (untrained)").clicked() {
+                front.apply(UiAction::ForgetPolicy(team));
+            }
+        });
+    }
+}
+
+/// Shirt numbers and level numbers over the robots, and the score over the pitch.
+fn labels(
+    mut contexts: EguiContexts,
+    cache: Res<ViewCache>,
+    overlays: Res<Overlays>,
+    camera: Single<(&Camera, &GlobalTransform)>,
+) -> Result {
+    if !overlays.labels {
+        return Ok(());
+    }
+    let ctx = contexts.ctx_mut()?;
+    let painter = ctx.layer_painter(egui::LayerId::new(
+        egui::Order::Background,
+        egui::Id::new("labels"),
+    ));
+    for r in &cache.robots {
+        let Ok(at) = camera.0.world_to_viewport(camera.1, r.pos.extend(0.0)) else {
+            continue;
+        };
+        let pos = egui::pos2(at.x, at.y);
+        painter.text(
+            pos,
+            egui::Align2::CENTER_CENTER,
+            r.id.number.to_string(),
+            egui::FontId::proportional(12.0),
+            egui::Color32::BLACK,
+        );
+        painter.text(
+            pos + egui::vec2(0.0, -18.0),
+            egui::Align2::CENTER_CENTER,
+            r.level.number().to_string(),
+            egui::FontId::monospace(10.0),
+            to_egui(level_color(r.level)),
+        );
+    }
+    Ok(())
+}
+
+fn help(mut contexts: EguiContexts, mut open: ResMut<HelpOpen>) -> Result {
+    if !open.0 {
+        return Ok(());
+    }
+    let ctx = contexts.ctx_mut()?;
+    let mut still_open = true;
+    egui::Window::new("Keys")
+        .open(&mut still_open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::LEFT_TOP, egui::vec2(12.0, 12.0))
+        .show(ctx, |ui| {
+            egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                for (key, what) in KEYS {
+                    ui.strong(*key);
+                    ui.label(*what);
+                    ui.end_row();
+                }
+            });
+        });
+    open.0 = still_open;
+    Ok(())
+}

@@ -1,0 +1,884 @@
+//! The model behind the desktop and browser app, with no window and no pixels: it owns the
+//! running simulation and turns the panel's requests into changes of it.
+//!
+//! The simulation is the trainer's own [`headless_app`], held whole: the app's view and panel
+//! read it and send it [`UiAction`]s, so what a person watches is exactly what `train`
+//! computes for the same seed and config. A change of team size, team kind, seed or any
+//! other structural field rebuilds it (keeping each team's policy when it still fits); the
+//! weights, the rule ε's thresholds and the learning rates are copied into the running
+//! match by [`Front::sync_live`] and take effect on its next decision cycle.
+//!
+//! Everything here runs in tests on a plain [`Front`], which is how the panel's state
+//! changes are tested without a window.
+
+use std::collections::VecDeque;
+use std::time::Duration;
+
+use bevy::platform::time::Instant;
+use bevy::prelude::*;
+use bevy_rapier2d::prelude::ExternalForce;
+
+use crate::logic::aspl::{LEVELS, Level, SUBSPACE};
+use crate::logic::config::{ConfigError, SimConfig, TeamKind};
+use crate::logic::field::Potentials;
+use crate::logic::pitch::{Pitch, RobotId, Team};
+use crate::logic::policy::TeamPolicy;
+use crate::logic::qlearning::{beta_at, boltzmann_probs};
+use crate::run::write_atomic;
+use crate::sim::{
+    AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, LearnControl,
+    Learner, MatchConfig, MatchState, Perception, Policies, PotentialField, Robot, SimControl,
+    StepEvents, headless_app, learns_in_game, pose,
+};
+
+/// The trained policies the app starts with, gzipped policy files: `scripts/train-assets.sh`
+/// makes them with `aspl-soccer train` (ASPL blue against pure-Q yellow, 5 v 5) and they are
+/// compiled in, so the desktop and the browser app need no files to show trained play.
+pub const EMBEDDED_POLICIES: [&[u8]; 2] = [
+    include_bytes!("../assets/policies/blue.policy.json.gz"),
+    include_bytes!("../assets/policies/yellow.policy.json.gz"),
+];
+
+/// The text of an embedded (gzipped) policy file.
+pub fn embedded_policy_text(team: Team) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    flate2::read::GzDecoder::new(EMBEDDED_POLICIES[team.index()]).read_to_string(&mut text)?;
+    Ok(text)
+}
+
+/// How fast the simulation runs against the wall clock.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Speed {
+    /// Real time: 60 physics steps (10 decision cycles) per second.
+    X1,
+    /// Four times real time.
+    X4,
+    /// Sixteen times real time.
+    X16,
+    /// As many steps as fit in the frame's budget.
+    Max,
+}
+
+impl Speed {
+    /// Every speed, in the panel's order.
+    pub const ALL: [Speed; 4] = [Speed::X1, Speed::X4, Speed::X16, Speed::Max];
+
+    /// Its label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Speed::X1 => "1x",
+            Speed::X4 => "4x",
+            Speed::X16 => "16x",
+            Speed::Max => "max",
+        }
+    }
+
+    /// Times real time, or `None` for as fast as possible.
+    pub fn factor(self) -> Option<f64> {
+        match self {
+            Speed::X1 => Some(1.0),
+            Speed::X4 => Some(4.0),
+            Speed::X16 => Some(16.0),
+            Speed::Max => None,
+        }
+    }
+}
+
+/// A request from the panel, the keyboard or the mouse.
+#[derive(Clone, Debug, PartialEq)]
+pub enum UiAction {
+    /// Abandon the current game and kick off a new one (same match, same policies).
+    NewGame,
+    /// Rebuild the match from the draft config (team sizes, kinds, seed, every field).
+    Rebuild,
+    /// Robots per team (both teams); rebuilds the match.
+    SetTeamSize(usize),
+    /// A team's kind; rebuilds the match.
+    SetKind(Team, TeamKind),
+    /// The seed of every random draw; rebuilds the match.
+    SetSeed(u64),
+    /// Learning on or off for a team, from now on.
+    SetLearning(Team, bool),
+    /// Pause or run.
+    SetPaused(bool),
+    /// Run one decision cycle (while paused).
+    StepCycle,
+    /// The speed.
+    SetSpeed(Speed),
+    /// Put the four potential coefficients back to the paper's values.
+    ResetWeights,
+    /// Put the rule ε (thresholds and rules) back to its defaults.
+    ResetRule,
+    /// Put the learning hyper-parameters back to their defaults.
+    ResetLearning,
+    /// Read a RON config file into the draft and rebuild.
+    LoadConfig(std::path::PathBuf),
+    /// A config's text (from a browser file picker); rebuilds.
+    LoadConfigText(String),
+    /// Write the running config as RON.
+    SaveConfig(std::path::PathBuf),
+    /// Load a team's policy from a file.
+    LoadPolicy(Team, std::path::PathBuf),
+    /// A policy file's text (from a browser file picker).
+    LoadPolicyText(Team, String),
+    /// Save a team's policy (the same format `train` writes).
+    SavePolicy(Team, std::path::PathBuf),
+    /// Fresh, untrained tables for a team.
+    ForgetPolicy(Team),
+    /// Inspect a robot (the one driven by the keys when its team is human).
+    Select(Option<RobotId>),
+    /// Select the next robot of the selected robot's team (Tab).
+    SelectNext,
+    /// Move the ball here and stop it.
+    PlaceBall(Vec2),
+    /// Drive the selected robot of a human team: a direction (length ≤ 1) and a kick.
+    Drive {
+        /// Direction and throttle, in pitch coordinates.
+        drive: Vec2,
+        /// Kick if the ball is in front.
+        kick: bool,
+    },
+}
+
+/// A line in the panel: what the last file action did, or why it failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    /// The text.
+    pub text: String,
+    /// Whether it reports a failure.
+    pub error: bool,
+}
+
+/// What one robot looks like this frame.
+#[derive(Clone, Debug)]
+pub struct RobotView {
+    /// Team and number.
+    pub id: RobotId,
+    /// Position (m).
+    pub pos: Vec2,
+    /// Heading (rad).
+    pub heading: f32,
+    /// The ASPL level of its current cycle.
+    pub level: Level,
+    /// Its four potentials and their vectors.
+    pub potentials: Potentials,
+    /// The drive force it applies (N), pitch coordinates.
+    pub drive: Vec2,
+    /// Whether it is in its learning phase.
+    pub learning: bool,
+}
+
+/// A kick, shown as a short-lived arrow.
+#[derive(Clone, Copy, Debug)]
+pub struct KickMark {
+    /// Where the ball was kicked from.
+    pub at: Vec2,
+    /// The ball's new velocity.
+    pub velocity: Vec2,
+    /// The kicker's team.
+    pub team: Team,
+    /// Whether it was a pass.
+    pub pass: bool,
+    /// The frame it happened in.
+    pub frame: u64,
+}
+
+/// A collision, flashed where it happened.
+#[derive(Clone, Copy, Debug)]
+pub struct CollisionMark {
+    /// Where.
+    pub at: Vec2,
+    /// The frame it happened in.
+    pub frame: u64,
+}
+
+/// The selected robot, for the inspector.
+#[derive(Clone, Debug)]
+pub struct Inspection {
+    /// Team and number.
+    pub id: RobotId,
+    /// Its team's kind.
+    pub kind: TeamKind,
+    /// The state index of its last decision.
+    pub state: u32,
+    /// The state's parts (ball distance, ball bearing, opponent distance, opponent
+    /// bearing, pitch band, teammate nearer), in the encoding's order.
+    pub parts: [u32; 6],
+    /// The potentials of its last decision.
+    pub potentials: Potentials,
+    /// Its level.
+    pub level: Level,
+    /// The chosen action inside the level's subspace (d · 5 + f).
+    pub action: usize,
+    /// The 5 × 5 Q-values of that level in that state (d rows, f columns), if the team
+    /// learns.
+    pub q: Option<[f32; SUBSPACE]>,
+    /// Updates each of those entries has had.
+    pub counts: Option<[u32; SUBSPACE]>,
+    /// The Boltzmann probabilities of those actions at the current β (for pure Q: the
+    /// share of the 200-action distribution that falls on this level's 25).
+    pub probs: Option<[f32; SUBSPACE]>,
+    /// The current β.
+    pub beta: f32,
+    /// Whether the robot learns in this game.
+    pub learning: bool,
+}
+
+/// Physics steps owed are capped at this much simulated time per frame at a fixed speed, so
+/// a slow frame does not snowball into ever longer ones.
+const MAX_OWED_S: f64 = 0.25;
+/// Kick and collision marks kept for the view.
+const MAX_MARKS: usize = 64;
+/// Ball positions kept for the trail.
+pub const TRAIL_STEPS: usize = 120;
+
+/// The app's model: the running match, the panel's draft config, speed and selection.
+pub struct Front {
+    sim: App,
+    config: SimConfig,
+    /// The config the panel edits. Live fields reach the match through [`Front::sync_live`];
+    /// the rest on the next rebuild.
+    pub draft: SimConfig,
+    /// Stepping is paused.
+    pub paused: bool,
+    /// The speed.
+    pub speed: Speed,
+    /// The robot the inspector shows and the keys drive.
+    pub selected: Option<RobotId>,
+    /// The last file action's outcome, or the reason the draft is not applied.
+    pub message: Option<Message>,
+    /// The ball's recent positions, oldest first.
+    pub trail: VecDeque<Vec2>,
+    /// Recent kicks.
+    pub kicks: VecDeque<KickMark>,
+    /// Recent collisions.
+    pub collisions: VecDeque<CollisionMark>,
+    owed_steps: f64,
+    pending_cycles: u32,
+    frame: u64,
+    steps_total: u64,
+}
+
+/// The fields of a config that a running match cannot change: they decide what is spawned,
+/// the physics set-up, or the tables' shape.
+fn structural(c: &SimConfig) -> SimConfig {
+    SimConfig {
+        potentials: Default::default(),
+        rule: Default::default(),
+        learning: crate::logic::qlearning::LearnConfig {
+            h_max: c.learning.h_max,
+            ..Default::default()
+        },
+        ..c.clone()
+    }
+}
+
+impl Front {
+    /// The app's first match: the default config with the embedded trained policies,
+    /// playing greedily (learning off) until the panel turns "train live" on.
+    pub fn with_embedded_policies() -> Front {
+        let config = SimConfig::default();
+        let policies = Team::BOTH.map(|t| {
+            let team = config.team(t);
+            let text = embedded_policy_text(t).ok()?;
+            TeamPolicy::from_json(
+                &text,
+                team.kind,
+                team.size,
+                &config.state,
+                config.learning.neutral_prior,
+            )
+            .ok()
+        });
+        let mut front = Front::new(config, policies).expect("the default config is valid");
+        for t in Team::BOTH {
+            front.set_learning(t, false);
+        }
+        front
+    }
+
+    /// A match of `config`, starting from `policies` where given (fresh tables otherwise).
+    pub fn new(config: SimConfig, policies: [Option<TeamPolicy>; 2]) -> Result<Front, ConfigError> {
+        let sim = build_sim(&config, policies)?;
+        let mut front = Front {
+            sim,
+            draft: config.clone(),
+            config,
+            paused: false,
+            speed: Speed::X1,
+            selected: None,
+            message: None,
+            trail: VecDeque::new(),
+            kicks: VecDeque::new(),
+            collisions: VecDeque::new(),
+            owed_steps: 0.0,
+            pending_cycles: 0,
+            frame: 0,
+            steps_total: 0,
+        };
+        front.selected = front.first_robot(Team::Blue);
+        Ok(front)
+    }
+
+    /// The config the match runs with.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The simulation's world (read-only).
+    pub fn world(&self) -> &World {
+        self.sim.world()
+    }
+
+    /// The match clock and score.
+    pub fn state(&self) -> &MatchState {
+        self.sim.world().resource::<MatchState>()
+    }
+
+    /// The current game's statistics so far.
+    pub fn game_stats(&self) -> &GameStats {
+        self.sim.world().resource::<GameStats>()
+    }
+
+    /// Every game finished since the match was built.
+    pub fn log(&self) -> &[GameReport] {
+        &self.sim.world().resource::<GameLog>().0
+    }
+
+    /// The teams' tables (`None` for teams that do not learn).
+    pub fn policies(&self) -> &[Option<TeamPolicy>; 2] {
+        &self.sim.world().resource::<Policies>().0
+    }
+
+    /// Whether a team learns.
+    pub fn learning(&self, team: Team) -> bool {
+        self.sim.world().resource::<LearnControl>().learning[team.index()]
+    }
+
+    /// The resolved pitch.
+    pub fn pitch(&self) -> Pitch {
+        self.config.pitch()
+    }
+
+    /// Physics steps run since the match was built.
+    pub fn steps_total(&self) -> u64 {
+        self.steps_total
+    }
+
+    /// Applies one request. Failures (a bad file, an invalid config) end up in
+    /// [`Front::message`], never in a panic, and leave the match as it was.
+    pub fn apply(&mut self, action: UiAction) {
+        match action {
+            UiAction::NewGame => self.sim.world_mut().resource_mut::<SimControl>().new_game = true,
+            UiAction::Rebuild => self.rebuild(),
+            UiAction::SetTeamSize(n) => {
+                self.draft.blue.size = n;
+                self.draft.yellow.size = n;
+                self.rebuild();
+            }
+            UiAction::SetKind(team, kind) => {
+                self.draft.team_mut(team).kind = kind;
+                self.rebuild();
+            }
+            UiAction::SetSeed(seed) => {
+                self.draft.seed = seed;
+                self.rebuild();
+            }
+            UiAction::SetLearning(team, on) => self.set_learning(team, on),
+            UiAction::SetPaused(p) => self.paused = p,
+            UiAction::StepCycle => self.pending_cycles += 1,
+            UiAction::SetSpeed(s) => {
+                self.speed = s;
+                self.owed_steps = 0.0;
+            }
+            UiAction::ResetWeights => self.draft.potentials = Default::default(),
+            UiAction::ResetRule => self.draft.rule = Default::default(),
+            UiAction::ResetLearning => {
+                self.draft.learning = crate::logic::qlearning::LearnConfig {
+                    h_max: self.draft.learning.h_max,
+                    ..Default::default()
+                };
+            }
+            UiAction::LoadConfig(path) => match std::fs::read_to_string(&path) {
+                Ok(text) => self.load_config_text(&text, &path.display().to_string()),
+                Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
+            },
+            UiAction::LoadConfigText(text) => self.load_config_text(&text, "the config"),
+            UiAction::SaveConfig(path) => {
+                let r = write_atomic(&path, self.config.to_ron().as_bytes());
+                self.report(r.map(|()| format!("saved the config to {}", path.display())));
+            }
+            UiAction::LoadPolicy(team, path) => match std::fs::read_to_string(&path) {
+                Ok(text) => self.load_policy_text(team, &text, &path.display().to_string()),
+                Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
+            },
+            UiAction::LoadPolicyText(team, text) => {
+                self.load_policy_text(team, &text, "the policy file");
+            }
+            UiAction::SavePolicy(team, path) => match self.policy_json(team) {
+                Some(json) => {
+                    let r = write_atomic(&path, json.as_bytes());
+                    self.report(r.map(|()| {
+                        format!("saved the {} policy to {}", team.name(), path.display())
+                    }));
+                }
+                None => self.fail(format!(
+                    "{} is {}, which has no policy to save",
+                    team.name(),
+                    self.config.team(team).kind.name()
+                )),
+            },
+            UiAction::ForgetPolicy(team) => {
+                let c = &self.config;
+                let t = c.team(team);
+                let fresh =
+                    TeamPolicy::new(t.kind, t.size, c.state.states(), c.learning.neutral_prior);
+                self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = fresh;
+                self.set_games_before();
+            }
+            UiAction::Select(id) => self.selected = id,
+            UiAction::SelectNext => {
+                let team = self.selected.map_or(Team::Blue, |id| id.team);
+                let size = self.config.team(team).size as u8;
+                let next = self.selected.map_or(1, |id| id.number % size + 1);
+                self.selected = Some(RobotId { team, number: next });
+            }
+            UiAction::PlaceBall(at) => {
+                let half = Vec2::new(self.pitch().half_length(), self.pitch().half_width());
+                let at = at.clamp(-half * 0.95, half * 0.95);
+                self.sim.world_mut().resource_mut::<SimControl>().place_ball = Some(at);
+                self.trail.clear();
+            }
+            UiAction::Drive { drive, kick } => self.drive(drive.clamp_length_max(1.0), kick),
+        }
+    }
+
+    /// The policy file text of a team, as `train` writes it.
+    pub fn policy_json(&self, team: Team) -> Option<String> {
+        self.policies()[team.index()]
+            .as_ref()
+            .map(|p| p.to_json(&self.config.state))
+    }
+
+    /// Copies the draft's weights, rule ε and learning rates into the running match if the
+    /// draft is valid (they take effect on the next decision cycle). Returns whether the
+    /// draft also changes something that needs a rebuild.
+    pub fn sync_live(&mut self) -> bool {
+        let live_changed = self.draft.potentials != self.config.potentials
+            || self.draft.rule != self.config.rule
+            || self.draft.learning != self.config.learning;
+        if live_changed {
+            let mut next = self.config.clone();
+            next.potentials = self.draft.potentials.clone();
+            next.rule = self.draft.rule.clone();
+            next.learning = crate::logic::qlearning::LearnConfig {
+                h_max: self.config.learning.h_max,
+                ..self.draft.learning.clone()
+            };
+            match next.validate() {
+                Ok(()) => {
+                    self.sim.world_mut().resource_mut::<MatchConfig>().0 = next.clone();
+                    self.config = next;
+                    if self.message.as_ref().is_some_and(|m| m.error) {
+                        self.message = None;
+                    }
+                }
+                Err(e) => self.fail(format!("not applied: {e}")),
+            }
+        }
+        structural(&self.draft) != structural(&self.config)
+    }
+
+    /// Advances the match for one frame that took `real_dt` of wall time: at a fixed speed
+    /// by the steps that time is worth, at [`Speed::Max`] until `budget` is spent. Returns
+    /// the physics steps run.
+    pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
+        self.frame += 1;
+        let per_cycle = self.config.steps_per_cycle;
+        let mut target = if self.pending_cycles > 0 {
+            let n = self.pending_cycles * per_cycle;
+            self.pending_cycles = 0;
+            self.owed_steps = 0.0;
+            Some(n)
+        } else if self.paused {
+            self.owed_steps = 0.0;
+            Some(0)
+        } else if let Some(f) = self.speed.factor() {
+            let hz = f64::from(self.config.physics_hz);
+            self.owed_steps =
+                (self.owed_steps + real_dt.as_secs_f64() * hz * f).min(MAX_OWED_S * hz * f);
+            let n = self.owed_steps.floor();
+            self.owed_steps -= n;
+            Some(n as u32)
+        } else {
+            None
+        };
+        // Even at a fixed speed, a frame never simulates for longer than its budget.
+        let start = Instant::now();
+        let mut done = 0u32;
+        let frame = self.frame;
+        let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
+        self.sim
+            .world_mut()
+            .schedule_scope(FixedUpdate, |world, schedule| {
+                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
+                loop {
+                    if let Some(n) = target {
+                        if done >= n {
+                            break;
+                        }
+                    } else if done.is_multiple_of(per_cycle) && start.elapsed() >= budget {
+                        break;
+                    }
+                    schedule.run(world);
+                    done += 1;
+                    let at = ball
+                        .single(world)
+                        .map_or(Vec2::ZERO, |t| t.translation.truncate());
+                    record_step(world, at, frame, trail, kicks, collisions);
+                    if target.is_some()
+                        && done.is_multiple_of(per_cycle)
+                        && start.elapsed() >= budget
+                    {
+                        target = Some(done);
+                    }
+                }
+            });
+        self.steps_total += u64::from(done);
+        self.kicks.retain(|k| frame - k.frame < 45);
+        self.collisions.retain(|c| frame - c.frame < 30);
+        done
+    }
+
+    /// Runs `steps` physics steps at once, whatever the speed (tests, benchmarks).
+    pub fn run_steps(&mut self, steps: u32) {
+        let frame = self.frame;
+        let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
+        self.sim
+            .world_mut()
+            .schedule_scope(FixedUpdate, |world, schedule| {
+                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
+                for _ in 0..steps {
+                    schedule.run(world);
+                    let at = ball
+                        .single(world)
+                        .map_or(Vec2::ZERO, |t| t.translation.truncate());
+                    record_step(world, at, frame, trail, kicks, collisions);
+                }
+            });
+        self.steps_total += u64::from(steps);
+    }
+
+    /// Every robot as the view draws it, in canonical order.
+    pub fn robots(&mut self) -> Vec<RobotView> {
+        let world = self.sim.world_mut();
+        let mut q = world.query::<(
+            &Robot,
+            &Transform,
+            &AsplLevel,
+            &PotentialField,
+            &ExternalForce,
+            &Learner,
+        )>();
+        let mut out: Vec<RobotView> = q
+            .iter(world)
+            .map(|(r, t, level, field, force, learner)| {
+                let (pos, heading) = pose(t);
+                RobotView {
+                    id: r.id,
+                    pos,
+                    heading,
+                    level: level.0,
+                    potentials: field.potentials,
+                    drive: force.force,
+                    learning: learner.learning,
+                }
+            })
+            .collect();
+        out.sort_by_key(|r| r.id);
+        out
+    }
+
+    /// The ball's position.
+    pub fn ball(&mut self) -> Vec2 {
+        let world = self.sim.world_mut();
+        let mut q = world.query_filtered::<&Transform, With<Ball>>();
+        q.iter(world)
+            .next()
+            .map_or(Vec2::ZERO, |t| t.translation.truncate())
+    }
+
+    /// The inspector's view of robot `id`.
+    pub fn inspect(&mut self, id: RobotId) -> Option<Inspection> {
+        let config = self.config.clone();
+        let pitch = config.pitch();
+        let world = self.sim.world_mut();
+        let mut q = world.query::<(
+            &Robot,
+            &Perception,
+            &PotentialField,
+            &ChosenAction,
+            &Learner,
+        )>();
+        let (perception, field, chosen, learner) = q
+            .iter(world)
+            .find(|(r, ..)| r.id == id)
+            .map(|(_, p, f, c, l)| (p.0.clone(), f.potentials, *c, l.learning))?;
+        let control = world.resource::<LearnControl>();
+        let state = world.resource::<MatchState>();
+        let beta = beta_at(
+            &config.learning,
+            control.games_before.saturating_add(state.game),
+            control.total_games,
+        );
+        let kind = config.team(id.team).kind;
+        let policy = world.resource::<Policies>().0[id.team.index()].as_ref();
+        let s = chosen.state as usize;
+        let (mut q_vals, mut counts, mut probs) = (None, None, None);
+        if let Some(policy) = policy {
+            let table = &policy.tables[policy.table_for(id.number)];
+            let (row, offset) = if kind == TeamKind::Aspl {
+                (s * LEVELS + chosen.level.index(), 0)
+            } else {
+                (s, chosen.level.index() * SUBSPACE)
+            };
+            if row < table.rows() {
+                let values = table.row(row);
+                let mut p = Vec::new();
+                boltzmann_probs(values, beta, &mut p);
+                let slice =
+                    |v: &[f32]| -> [f32; SUBSPACE] { std::array::from_fn(|i| v[offset + i]) };
+                q_vals = Some(slice(values));
+                probs = Some(slice(&p));
+                let c = table.counts(row);
+                counts = Some(std::array::from_fn(|i| c[offset + i]));
+            }
+        }
+        Some(Inspection {
+            id,
+            kind,
+            state: chosen.state,
+            parts: config.state.parts(&perception, &pitch),
+            potentials: field,
+            level: chosen.level,
+            action: chosen.action,
+            q: q_vals,
+            counts,
+            probs,
+            beta,
+            learning: learner && control.learning[id.team.index()],
+        })
+    }
+
+    fn first_robot(&self, team: Team) -> Option<RobotId> {
+        (self.config.team(team).size > 0).then_some(RobotId { team, number: 1 })
+    }
+
+    fn fail(&mut self, text: String) {
+        self.message = Some(Message { text, error: true });
+    }
+
+    fn report<E: std::fmt::Display>(&mut self, r: Result<String, E>) {
+        self.message = Some(match r {
+            Ok(text) => Message { text, error: false },
+            Err(e) => Message {
+                text: e.to_string(),
+                error: true,
+            },
+        });
+    }
+
+    fn set_learning(&mut self, team: Team, on: bool) {
+        let config = self.config.clone();
+        let world = self.sim.world_mut();
+        world.resource_mut::<LearnControl>().learning[team.index()] = on;
+        let game = world.resource::<MatchState>().game;
+        // The robots whose turn it is start learning now, not at the next game.
+        let mut q = world.query::<(&Robot, &mut Learner)>();
+        for (robot, mut learner) in q.iter_mut(world) {
+            if robot.id.team == team {
+                let t = config.team(team);
+                learner.learning = on
+                    && learns_in_game(
+                        t.kind,
+                        robot.id.number,
+                        t.size,
+                        game,
+                        config.learning.phase_games,
+                    );
+                if !on {
+                    learner.history.clear();
+                }
+            }
+        }
+    }
+
+    fn set_games_before(&mut self) {
+        set_games_before(self.sim.world_mut());
+    }
+
+    fn load_config_text(&mut self, text: &str, what: &str) {
+        match SimConfig::from_ron(text) {
+            Ok(c) => {
+                self.draft = c;
+                self.rebuild();
+                if !self.message.as_ref().is_some_and(|m| m.error) {
+                    self.message = Some(Message {
+                        text: format!("loaded {what}"),
+                        error: false,
+                    });
+                }
+            }
+            Err(e) => self.fail(format!("{what}: {e}")),
+        }
+    }
+
+    fn load_policy_text(&mut self, team: Team, text: &str, what: &str) {
+        let c = &self.config;
+        let t = c.team(team);
+        if !t.kind.learns() {
+            let kind = t.kind;
+            return self.fail(format!(
+                "{} is {kind}; choose aspl or q to load a policy",
+                team.name()
+            ));
+        }
+        match TeamPolicy::from_json(text, t.kind, t.size, &c.state, c.learning.neutral_prior) {
+            Ok(p) => {
+                let games = p.games_trained;
+                self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = Some(p);
+                self.set_games_before();
+                self.message = Some(Message {
+                    text: format!("loaded {what} into {} ({games} games trained)", team.name()),
+                    error: false,
+                });
+            }
+            Err(e) => self.fail(format!("cannot load {what}: {e}")),
+        }
+    }
+
+    /// Builds a new match from the draft, keeping each team's policy where it still fits
+    /// and each team's learning switch.
+    fn rebuild(&mut self) {
+        let config = self.draft.clone();
+        if let Err(e) = config.validate() {
+            return self.fail(format!("not applied: {e}"));
+        }
+        let old = self.policies().clone();
+        let keep = Team::BOTH.map(|t| {
+            let (was, now) = (self.config.team(t), config.team(t));
+            let fits = was.kind == now.kind
+                && (now.kind != TeamKind::Aspl || was.size == now.size)
+                && self.config.state == config.state;
+            old[t.index()].clone().filter(|_| fits)
+        });
+        let learning = Team::BOTH.map(|t| self.learning(t));
+        match build_sim(&config, keep) {
+            Ok(sim) => {
+                self.sim = sim;
+                self.config = config;
+                self.trail.clear();
+                self.kicks.clear();
+                self.collisions.clear();
+                self.steps_total = 0;
+                for t in Team::BOTH {
+                    self.set_learning(t, learning[t.index()]);
+                }
+                let size = |t: Team| self.config.team(t).size as u8;
+                if self.selected.is_none_or(|id| id.number > size(id.team)) {
+                    self.selected = self.first_robot(Team::Blue);
+                }
+            }
+            Err(e) => self.fail(format!("not applied: {e}")),
+        }
+    }
+
+    fn drive(&mut self, drive: Vec2, kick: bool) {
+        let Some(id) = self.selected else { return };
+        let human = self.config.team(id.team).kind == TeamKind::Human;
+        let world = self.sim.world_mut();
+        let mut q = world.query::<(&Robot, &mut HumanCommand)>();
+        for (robot, mut cmd) in q.iter_mut(world) {
+            // Only the selected robot of a human team takes the keys.
+            let mine = human && robot.id == id;
+            let next = if mine {
+                HumanCommand { drive, kick }
+            } else {
+                HumanCommand::default()
+            };
+            if *cmd != next {
+                *cmd = next;
+            }
+        }
+    }
+}
+
+/// The trainer's headless app for `config`, with the given policies and learning on.
+fn build_sim(config: &SimConfig, policies: [Option<TeamPolicy>; 2]) -> Result<App, ConfigError> {
+    let mut sim = headless_app(config.clone())?;
+    {
+        let world = sim.world_mut();
+        let mut have = world.resource_mut::<Policies>();
+        for (slot, p) in have.0.iter_mut().zip(policies) {
+            if p.is_some() {
+                *slot = p;
+            }
+        }
+    }
+    set_games_before(sim.world_mut());
+    Ok(sim)
+}
+
+/// Records what one physics step left for the view: the ball's trail, kicks, collisions,
+/// finished games.
+fn record_step(
+    world: &World,
+    ball: Vec2,
+    frame: u64,
+    trail: &mut VecDeque<Vec2>,
+    kicks: &mut VecDeque<KickMark>,
+    collisions: &mut VecDeque<CollisionMark>,
+) {
+    let events = world.resource::<StepEvents>();
+    for &(id, level, velocity) in &events.kicks {
+        let at = ball;
+        kicks.push_back(KickMark {
+            at,
+            velocity,
+            team: id.team,
+            pass: level == Level::Pass,
+            frame,
+        });
+    }
+    for &at in &events.collisions {
+        collisions.push_back(CollisionMark { at, frame });
+    }
+    while kicks.len() > MAX_MARKS {
+        kicks.pop_front();
+    }
+    while collisions.len() > MAX_MARKS {
+        collisions.pop_front();
+    }
+    trail.push_back(ball);
+    if trail.len() > TRAIL_STEPS {
+        trail.pop_front();
+    }
+}
+
+/// β continues from the games the policies were trained for (the most of the two teams);
+/// fresh tables follow the usual 1000-game schedule.
+fn set_games_before(world: &mut World) {
+    let trained = world
+        .resource::<Policies>()
+        .0
+        .iter()
+        .flatten()
+        .map(|p| p.games_trained)
+        .max()
+        .unwrap_or(0);
+    let mut control = world.resource_mut::<LearnControl>();
+    let trained = u32::try_from(trained).unwrap_or(u32::MAX);
+    control.games_before = trained;
+    control.total_games = if trained > 0 { trained } else { 1000 };
+}

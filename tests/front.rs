@@ -1,0 +1,245 @@
+//! The app's model without a window: the panel's requests (sliders, team kinds, team sizes,
+//! files) change the running match as the panel promises, bad files end in a message and
+//! leave the match alone, and the match the app shows is the trainer's.
+
+mod common;
+
+use std::time::Duration;
+
+use aspl_soccer::front::{Front, Speed, UiAction};
+use aspl_soccer::logic::config::{SimConfig, TeamKind};
+use aspl_soccer::logic::pitch::{RobotId, Team};
+use aspl_soccer::sim::{MatchConfig, headless_app, play_game};
+use bevy::prelude::Vec2;
+
+fn small() -> SimConfig {
+    common::config(2, TeamKind::Aspl, TeamKind::Q, 200, 3)
+}
+
+fn front() -> Front {
+    Front::new(small(), [None, None]).unwrap()
+}
+
+fn error_text(f: &Front) -> String {
+    let m = f.message.as_ref().expect("a message");
+    assert!(m.error, "expected an error, got {:?}", m.text);
+    m.text.clone()
+}
+
+#[test]
+fn a_weight_slider_reaches_the_running_match_at_the_next_cycle() {
+    let mut a = front();
+    let mut b = front();
+    b.draft.potentials.ball = 2.0;
+    b.sync_live();
+    assert_eq!(b.world().resource::<MatchConfig>().0.potentials.ball, 2.0);
+    assert_eq!(b.config().potentials.ball, 2.0);
+    // One decision cycle later, every robot's ball attraction is twice as strong.
+    a.apply(UiAction::StepCycle);
+    b.apply(UiAction::StepCycle);
+    a.advance(Duration::ZERO, Duration::from_secs(1));
+    b.advance(Duration::ZERO, Duration::from_secs(1));
+    for (ra, rb) in a.robots().iter().zip(b.robots()) {
+        assert!(ra.potentials.ar_b > 0.0);
+        assert!((rb.potentials.ar_b - 2.0 * ra.potentials.ar_b).abs() < 1e-4);
+    }
+    // The reset button puts the paper's value back.
+    b.apply(UiAction::ResetWeights);
+    b.sync_live();
+    assert_eq!(b.config().potentials.ball, 1.0);
+}
+
+#[test]
+fn an_invalid_draft_is_not_applied_and_says_why() {
+    let mut f = front();
+    f.draft.learning.alpha = 2.0;
+    f.sync_live();
+    assert_eq!(f.config().learning.alpha, small().learning.alpha);
+    assert!(error_text(&f).contains("learning.alpha"), "{:?}", f.message);
+    // A structural field waits for the rebuild and is reported as pending.
+    let mut g = front();
+    g.draft.cycles_per_game = 500;
+    assert!(g.sync_live());
+    assert_eq!(g.config().cycles_per_game, 200);
+    g.apply(UiAction::Rebuild);
+    assert_eq!(g.config().cycles_per_game, 500);
+}
+
+#[test]
+fn switching_a_team_kind_rebuilds_and_keeps_the_other_policy() {
+    let mut f = front();
+    // Past the first game's end, a trial end that backs up.
+    f.run_steps(1300);
+    let blue = f.policies()[0].clone().unwrap();
+    assert!(blue.states_visited() > 0);
+    f.apply(UiAction::SetKind(Team::Yellow, TeamKind::Scripted));
+    assert_eq!(f.config().yellow.kind, TeamKind::Scripted);
+    assert!(f.policies()[1].is_none());
+    assert_eq!(f.policies()[0].as_ref(), Some(&blue));
+    assert_eq!(f.state().step, 0);
+    // A new kind for blue starts from fresh tables of that kind.
+    f.apply(UiAction::SetKind(Team::Blue, TeamKind::Q));
+    let q = f.policies()[0].as_ref().unwrap();
+    assert_eq!(q.kind, TeamKind::Q);
+    assert_eq!(q.states_visited(), 0);
+}
+
+#[test]
+fn switching_the_team_size_respawns_the_robots() {
+    let mut f = front();
+    assert_eq!(f.robots().len(), 4);
+    f.apply(UiAction::SetTeamSize(11));
+    assert_eq!(f.robots().len(), 22);
+    assert_eq!(f.config().yellow.size, 11);
+    f.apply(UiAction::SetTeamSize(0));
+    assert!(error_text(&f).contains("size"), "{:?}", f.message);
+    assert_eq!(f.robots().len(), 22);
+}
+
+#[test]
+fn bad_files_end_in_a_message_and_leave_the_match_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut f = front();
+    f.run_steps(1300);
+    let before = f.policies().clone();
+    let config = f.config().clone();
+
+    let missing = dir.path().join("missing.json");
+    f.apply(UiAction::LoadPolicy(Team::Blue, missing));
+    assert!(error_text(&f).contains("cannot read"));
+
+    let good = dir.path().join("blue.json");
+    f.apply(UiAction::SavePolicy(Team::Blue, good.clone()));
+    assert!(!f.message.as_ref().unwrap().error);
+    let text = std::fs::read_to_string(&good).unwrap();
+    let truncated = dir.path().join("truncated.json");
+    std::fs::write(&truncated, &text[..text.len() / 2]).unwrap();
+    f.apply(UiAction::LoadPolicy(Team::Blue, truncated));
+    assert!(error_text(&f).contains("truncated"), "{:?}", f.message);
+    // Blue's ASPL policy does not fit yellow's pure-Q team.
+    f.apply(UiAction::LoadPolicy(Team::Yellow, good.clone()));
+    assert!(error_text(&f).contains("does not match"), "{:?}", f.message);
+
+    let ron = dir.path().join("bad.ron");
+    std::fs::write(&ron, "(seed: \"seven\")").unwrap();
+    f.apply(UiAction::LoadConfig(ron));
+    assert!(error_text(&f).contains("invalid config"), "{:?}", f.message);
+    f.apply(UiAction::LoadConfigText(
+        "(blue: (kind: aspl, size: 40))".into(),
+    ));
+    assert!(error_text(&f).contains("blue.size"), "{:?}", f.message);
+
+    assert_eq!(f.policies(), &before);
+    assert_eq!(f.config(), &config);
+    assert!(f.state().step > 0, "the match was not rebuilt");
+
+    // A good file loads.
+    f.apply(UiAction::ForgetPolicy(Team::Blue));
+    assert_ne!(f.policies()[0], before[0]);
+    f.apply(UiAction::LoadPolicy(Team::Blue, good));
+    assert!(!f.message.as_ref().unwrap().error, "{:?}", f.message);
+    assert_eq!(f.policies()[0], before[0]);
+}
+
+#[test]
+fn a_saved_config_loads_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.ron");
+    let mut f = front();
+    f.draft.rule.thresholds.shoot_ar_g = 2.5;
+    f.sync_live();
+    f.apply(UiAction::SaveConfig(path.clone()));
+    let mut g = Front::new(SimConfig::default(), [None, None]).unwrap();
+    g.apply(UiAction::LoadConfig(path));
+    assert_eq!(g.config(), f.config());
+}
+
+#[test]
+fn the_app_plays_the_trainers_game() {
+    let config = small();
+    let mut trainer = headless_app(config.clone()).unwrap();
+    let report = play_game(&mut trainer);
+    let mut f = Front::new(config.clone(), [None, None]).unwrap();
+    let steps = config.cycles_per_game * config.steps_per_cycle;
+    // In uneven frames, as a window would run them.
+    let mut done = 0;
+    while f.log().is_empty() {
+        f.apply(UiAction::StepCycle);
+        done += f.advance(Duration::from_millis(16), Duration::from_secs(1));
+        assert!(done <= steps + 6);
+    }
+    assert_eq!(format!("{:?}", f.log()[0]), format!("{report:?}"));
+}
+
+#[test]
+fn speeds_pause_and_single_steps() {
+    let mut f = front();
+    f.apply(UiAction::SetPaused(true));
+    assert_eq!(f.advance(Duration::from_secs(1), Duration::from_secs(1)), 0);
+    f.apply(UiAction::StepCycle);
+    assert_eq!(f.advance(Duration::from_secs(1), Duration::from_secs(1)), 6);
+    f.apply(UiAction::SetPaused(false));
+    // 1x: 60 physics steps per second of wall time; 16x: 16 times that.
+    assert_eq!(
+        f.advance(Duration::from_millis(250), Duration::from_secs(1)),
+        15
+    );
+    f.apply(UiAction::SetSpeed(Speed::X16));
+    assert_eq!(
+        f.advance(Duration::from_millis(250), Duration::from_secs(1)),
+        240
+    );
+    // A long stall is not paid back: at most a quarter second of simulated time per frame.
+    assert_eq!(
+        f.advance(Duration::from_secs(5), Duration::from_secs(1)),
+        240
+    );
+    f.apply(UiAction::SetSpeed(Speed::Max));
+    let n = f.advance(Duration::ZERO, Duration::from_millis(20));
+    assert!(n > 0 && n.is_multiple_of(6), "{n}");
+}
+
+#[test]
+fn a_human_drives_the_selected_robot_and_the_mouse_places_the_ball() {
+    let mut f = front();
+    f.apply(UiAction::SetKind(Team::Blue, TeamKind::Human));
+    let id = RobotId {
+        team: Team::Blue,
+        number: 1,
+    };
+    f.apply(UiAction::Select(Some(id)));
+    let start = f.robots()[0].pos;
+    f.apply(UiAction::Drive {
+        drive: Vec2::new(0.0, 1.0),
+        kick: false,
+    });
+    f.run_steps(60);
+    let end = f.robots()[0].pos;
+    assert!(end.y - start.y > 0.05, "{start} -> {end}");
+
+    f.apply(UiAction::PlaceBall(Vec2::new(0.3, -0.2)));
+    f.run_steps(1);
+    assert!(f.ball().distance(Vec2::new(0.3, -0.2)) < 0.01);
+}
+
+#[test]
+fn the_app_starts_on_the_embedded_trained_policies_playing_greedily() {
+    let mut f = Front::with_embedded_policies();
+    let [blue, yellow] = f.policies().clone();
+    let (blue, yellow) = (blue.unwrap(), yellow.unwrap());
+    assert_eq!((blue.kind, yellow.kind), (TeamKind::Aspl, TeamKind::Q));
+    assert!(blue.games_trained >= 100 && blue.states_visited() > 100);
+    assert!(yellow.states_visited() > 100);
+    assert!(!f.learning(Team::Blue) && !f.learning(Team::Yellow));
+    // Turning "train live" on starts the robot whose turn it is at once.
+    f.apply(UiAction::SetLearning(Team::Blue, true));
+    assert_eq!(f.robots().iter().filter(|r| r.learning).count(), 1);
+    let ins = f
+        .inspect(RobotId {
+            team: Team::Blue,
+            number: 1,
+        })
+        .unwrap();
+    let probs = ins.probs.unwrap();
+    assert!((probs.iter().sum::<f32>() - 1.0).abs() < 1e-3);
+}
