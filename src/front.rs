@@ -182,6 +182,8 @@ pub struct KickMark {
     pub pass: bool,
     /// The frame it happened in.
     pub frame: u64,
+    /// The physics step (since the match was built) it happened at.
+    pub step: u64,
 }
 
 /// A collision, flashed where it happened.
@@ -191,6 +193,8 @@ pub struct CollisionMark {
     pub at: Vec2,
     /// The frame it happened in.
     pub frame: u64,
+    /// The physics step (since the match was built) it happened at.
+    pub step: u64,
 }
 
 /// The selected robot, for the inspector.
@@ -230,6 +234,11 @@ pub struct Inspection {
 const MAX_OWED_S: f64 = 0.25;
 /// Kick and collision marks kept for the view.
 const MAX_MARKS: usize = 64;
+/// Kick marks last this many frames and at most this many physics steps (so that at high
+/// speeds they do not pile up); collision marks two thirds of that.
+pub const MARK_FRAMES: u64 = 45;
+/// See [`MARK_FRAMES`].
+pub const MARK_STEPS: u64 = 90;
 /// Ball positions kept for the trail.
 pub const TRAIL_STEPS: usize = 120;
 
@@ -276,7 +285,10 @@ fn structural(c: &SimConfig) -> SimConfig {
 
 impl Front {
     /// The app's first match: the default config with the embedded trained policies,
-    /// playing greedily (learning off) until the panel turns "train live" on.
+    /// learning on from where their training stopped (β at its end value). Frozen greedy
+    /// play ("train live" off) is deterministic on both sides, so after the first goal
+    /// every kick-off replays the same trial; Boltzmann choice at the trained β keeps the
+    /// game varied while it stays close to the trained policy.
     pub fn with_embedded_policies() -> Front {
         let config = SimConfig::default();
         let policies = Team::BOTH.map(|t| {
@@ -291,11 +303,7 @@ impl Front {
             )
             .ok()
         });
-        let mut front = Front::new(config, policies).expect("the default config is valid");
-        for t in Team::BOTH {
-            front.set_learning(t, false);
-        }
-        front
+        Front::new(config, policies).expect("the default config is valid")
     }
 
     /// A match of `config`, starting from `policies` where given (fresh tables otherwise).
@@ -359,6 +367,11 @@ impl Front {
     /// The resolved pitch.
     pub fn pitch(&self) -> Pitch {
         self.config.pitch()
+    }
+
+    /// Frames advanced so far (the clock of the kick and collision marks).
+    pub fn frame(&self) -> u64 {
+        self.frame
     }
 
     /// Physics steps run since the match was built.
@@ -517,7 +530,7 @@ impl Front {
         // Even at a fixed speed, a frame never simulates for longer than its budget.
         let start = Instant::now();
         let mut done = 0u32;
-        let frame = self.frame;
+        let (frame, base) = (self.frame, self.steps_total);
         let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
         self.sim
             .world_mut()
@@ -536,7 +549,8 @@ impl Front {
                     let at = ball
                         .single(world)
                         .map_or(Vec2::ZERO, |t| t.translation.truncate());
-                    record_step(world, at, frame, trail, kicks, collisions);
+                    let step = base + u64::from(done);
+                    record_step(world, at, frame, step, trail, kicks, collisions);
                     if target.is_some()
                         && done.is_multiple_of(per_cycle)
                         && start.elapsed() >= budget
@@ -546,25 +560,29 @@ impl Front {
                 }
             });
         self.steps_total += u64::from(done);
-        self.kicks.retain(|k| frame - k.frame < 45);
-        self.collisions.retain(|c| frame - c.frame < 30);
+        let (frame, step) = (self.frame, self.steps_total);
+        self.kicks
+            .retain(|k| frame - k.frame < MARK_FRAMES && step - k.step < MARK_STEPS);
+        self.collisions.retain(|c| {
+            frame - c.frame < MARK_FRAMES * 2 / 3 && step - c.step < MARK_STEPS * 2 / 3
+        });
         done
     }
 
     /// Runs `steps` physics steps at once, whatever the speed (tests, benchmarks).
     pub fn run_steps(&mut self, steps: u32) {
-        let frame = self.frame;
+        let (frame, base) = (self.frame, self.steps_total);
         let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
         self.sim
             .world_mut()
             .schedule_scope(FixedUpdate, |world, schedule| {
                 let mut ball = world.query_filtered::<&Transform, With<Ball>>();
-                for _ in 0..steps {
+                for i in 1..=u64::from(steps) {
                     schedule.run(world);
                     let at = ball
                         .single(world)
                         .map_or(Vec2::ZERO, |t| t.translation.truncate());
-                    record_step(world, at, frame, trail, kicks, collisions);
+                    record_step(world, at, frame, base + i, trail, kicks, collisions);
                 }
             });
         self.steps_total += u64::from(steps);
@@ -836,6 +854,7 @@ fn record_step(
     world: &World,
     ball: Vec2,
     frame: u64,
+    step: u64,
     trail: &mut VecDeque<Vec2>,
     kicks: &mut VecDeque<KickMark>,
     collisions: &mut VecDeque<CollisionMark>,
@@ -849,10 +868,11 @@ fn record_step(
             team: id.team,
             pass: level == Level::Pass,
             frame,
+            step,
         });
     }
     for &at in &events.collisions {
-        collisions.push_back(CollisionMark { at, frame });
+        collisions.push_back(CollisionMark { at, frame, step });
     }
     while kicks.len() > MAX_MARKS {
         kicks.pop_front();

@@ -223,23 +223,35 @@ fn a_human_drives_the_selected_robot_and_the_mouse_places_the_ball() {
 }
 
 #[test]
-fn the_app_starts_on_the_embedded_trained_policies_playing_greedily() {
+fn the_app_starts_on_the_embedded_trained_policies_learning_on() {
     let mut f = Front::with_embedded_policies();
     let [blue, yellow] = f.policies().clone();
     let (blue, yellow) = (blue.unwrap(), yellow.unwrap());
     assert_eq!((blue.kind, yellow.kind), (TeamKind::Aspl, TeamKind::Q));
     assert!(blue.games_trained >= 100 && blue.states_visited() > 100);
     assert!(yellow.states_visited() > 100);
-    assert!(!f.learning(Team::Blue) && !f.learning(Team::Yellow));
-    // Turning "train live" on starts the robot whose turn it is at once.
-    f.apply(UiAction::SetLearning(Team::Blue, true));
-    assert_eq!(f.robots().iter().filter(|r| r.learning).count(), 1);
-    let ins = f
-        .inspect(RobotId {
-            team: Team::Blue,
-            number: 1,
-        })
-        .unwrap();
+    assert!(f.learning(Team::Blue) && f.learning(Team::Yellow));
+    // From the first step, the robot whose turn it is learns, at the β where training
+    // stopped.
+    f.run_steps(1);
+    let learners: Vec<_> = f
+        .robots()
+        .iter()
+        .filter(|r| r.learning)
+        .map(|r| r.id)
+        .collect();
+    let blue1 = RobotId {
+        team: Team::Blue,
+        number: 1,
+    };
+    assert!(learners.contains(&blue1));
+    let ins = f.inspect(blue1).unwrap();
+    assert_eq!(ins.beta, f.config().learning.beta_end);
     let probs = ins.probs.unwrap();
     assert!((probs.iter().sum::<f32>() - 1.0).abs() < 1e-3);
+    // "train live" off: greedy play, nobody learns.
+    f.apply(UiAction::SetLearning(Team::Blue, false));
+    assert!(!f.inspect(blue1).unwrap().learning);
+    f.apply(UiAction::SetLearning(Team::Blue, true));
+    assert!(f.inspect(blue1).unwrap().learning);
 }

@@ -222,8 +222,8 @@ pub fn run(options: AppOptions) -> AppExit {
 }
 
 /// Advances the match by this frame's share and refreshes the view cache. At "max" the
-/// budget is at least 1.25 times what the rest of the frame costs, so drawing takes less
-/// than half of the time; at a fixed speed it only stops a slow frame from snowballing.
+/// budget is at least twice what the rest of the frame costs, so drawing takes at most a
+/// third of the time; at a fixed speed it only stops a slow frame from snowballing.
 fn simulate(
     time: Res<Time<Real>>,
     mut front: NonSendMut<Front>,
@@ -242,7 +242,7 @@ fn simulate(
         // 60 fps when drawing is cheap; when it is not (software rendering), the
         // simulation still gets more of the frame than the drawing does.
         (1.0 / 60.0 - stats.overhead)
-            .max(1.25 * stats.overhead)
+            .max(2.0 * stats.overhead)
             .clamp(0.004, 0.2)
     } else {
         0.05

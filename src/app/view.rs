@@ -6,7 +6,7 @@
 use bevy::prelude::*;
 
 use super::{Overlays, PanelWidth, ViewCache};
-use crate::front::{Front, TRAIL_STEPS};
+use crate::front::{Front, MARK_FRAMES, MARK_STEPS, TRAIL_STEPS};
 use crate::logic::aspl::Level;
 use crate::logic::pitch::{BALL_RADIUS_M, Pitch, ROBOT_HALF_M, ROBOT_SIZE_M, RobotId, Team};
 
@@ -251,7 +251,13 @@ fn draw_overlays(
     front: NonSend<Front>,
     mut gizmos: Gizmos,
 ) {
-    let frame = cache.frame;
+    let (frame, step) = (front.frame(), front.steps_total());
+    // A mark's age: the larger of its share of its frame and of its step lifetime.
+    let age = |f: u64, s: u64, scale: f32| {
+        let by_frames = frame.saturating_sub(f) as f32 / (MARK_FRAMES as f32 * scale);
+        let by_steps = step.saturating_sub(s) as f32 / (MARK_STEPS as f32 * scale);
+        by_frames.max(by_steps).min(1.0)
+    };
     if overlays.levels {
         for r in &cache.robots {
             gizmos.circle_2d(r.pos, ROBOT_SIZE_M * 0.85, level_color(r.level));
@@ -274,26 +280,22 @@ fn draw_overlays(
     }
     if overlays.kicks {
         for k in &front.kicks {
-            let age = (frame.saturating_sub(k.frame)) as f32 / 45.0;
+            let age = age(k.frame, k.step, 1.0);
             let color = if k.pass {
                 Color::srgb(0.3, 1.0, 0.3)
             } else {
                 team_color(k.team)
             };
-            gizmos.arrow_2d(
-                k.at,
-                k.at + k.velocity * 0.12,
-                color.with_alpha(1.0 - age.min(1.0)),
-            );
+            gizmos.arrow_2d(k.at, k.at + k.velocity * 0.12, color.with_alpha(1.0 - age));
         }
     }
     if overlays.collisions {
         for c in &front.collisions {
-            let age = (frame.saturating_sub(c.frame)) as f32 / 30.0;
+            let age = age(c.frame, c.step, 2.0 / 3.0);
             gizmos.circle_2d(
                 c.at,
                 0.02 + 0.05 * age,
-                Color::srgba(1.0, 0.2, 0.2, 1.0 - age.min(1.0)),
+                Color::srgba(1.0, 0.2, 0.2, 1.0 - age),
             );
         }
     }
