@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
@@ -84,7 +84,7 @@ pub enum RunError {
 
 /// One row of `curve.csv`. Success rates are fractions of the attempts in the block, empty
 /// when the block had none.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CurveRow {
     /// Block number, from 1.
     pub block: u32,
@@ -305,11 +305,33 @@ fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) ->
 /// Plays the games of `opts` without writing anything.
 pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
     let loaded = prepare(opts)?;
-    play(opts, loaded)
+    play(opts, loaded, &progress_bar(opts), &mut || {})
+}
+
+/// The bar `run` draws on stderr (hidden unless `opts.progress`).
+fn progress_bar(opts: &RunOptions) -> ProgressBar {
+    let bar = if opts.progress {
+        ProgressBar::with_draw_target(Some(u64::from(opts.games)), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} games  {msg}  [{elapsed_precise} < {eta}]",
+        )
+        .expect("a valid template"),
+    );
+    bar
 }
 
 /// Plays the games of `opts`, starting from the already loaded policies.
-fn play(opts: &RunOptions, loaded: [Option<TeamPolicy>; 2]) -> Result<RunResult, RunError> {
+/// `bar` advances by one per game and shows the score; `on_game` is called after each game.
+fn play(
+    opts: &RunOptions,
+    loaded: [Option<TeamPolicy>; 2],
+    bar: &ProgressBar,
+    on_game: &mut dyn FnMut(),
+) -> Result<RunResult, RunError> {
     let c = &opts.config;
     let mut app = headless_app(c.clone())?;
     {
@@ -324,17 +346,6 @@ fn play(opts: &RunOptions, loaded: [Option<TeamPolicy>; 2]) -> Result<RunResult,
         control.total_games = opts.games;
         control.learning = Team::BOTH.map(|t| opts.learn && c.team(t).kind.learns());
     }
-    let bar = if opts.progress {
-        ProgressBar::with_draw_target(Some(u64::from(opts.games)), ProgressDrawTarget::stderr())
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{bar:30} {pos}/{len} games  {msg}  [{elapsed_precise} < {eta}]",
-        )
-        .expect("a valid template"),
-    );
     let start = Instant::now();
     let mut games = Vec::with_capacity(opts.games as usize);
     let mut curve = Vec::new();
@@ -362,6 +373,7 @@ fn play(opts: &RunOptions, loaded: [Option<TeamPolicy>; 2]) -> Result<RunResult,
             cycles as f64 / secs
         ));
         bar.inc(1);
+        on_game();
     }
     bar.finish_and_clear();
     let wall_seconds = start.elapsed().as_secs_f64();
@@ -389,10 +401,20 @@ fn play(opts: &RunOptions, loaded: [Option<TeamPolicy>; 2]) -> Result<RunResult,
 
 /// Plays the games of `opts` and writes the run folder.
 pub fn run(opts: &RunOptions) -> Result<RunResult, RunError> {
+    run_with_progress(opts, progress_bar(opts), &mut || {})
+}
+
+/// [`run`], drawing its progress on `bar` (its length and style are the caller's) and calling
+/// `on_game` after each game: how `experiment` shows many runs at once.
+pub fn run_with_progress(
+    opts: &RunOptions,
+    bar: ProgressBar,
+    on_game: &mut dyn FnMut(),
+) -> Result<RunResult, RunError> {
     // Check everything that can fail before the first file is touched.
     let loaded = prepare(opts)?;
     claim_out(&opts.out, opts.force)?;
-    let result = play(opts, loaded)?;
+    let result = play(opts, loaded, &bar, on_game)?;
     let mut csv_out = csv::Writer::from_writer(Vec::new());
     for row in &result.curve {
         csv_out
