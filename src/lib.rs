@@ -8,8 +8,10 @@
 //! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
 //! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
+//! - [`experiment`]: the paper's study: many runs in parallel or in shards, and its report.
 
 pub mod bench;
+pub mod experiment;
 pub mod logic;
 pub mod run;
 pub mod sim;

@@ -7,6 +7,7 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 
 use aspl_soccer::bench::bench;
+use aspl_soccer::experiment;
 use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, SimConfig, TeamKind};
 use aspl_soccer::run::{RunOptions, run};
 
@@ -45,6 +46,12 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         repeats: u32,
     },
+    /// Reproduce the paper: one training run per (team size, seed), in parallel, then the report.
+    Experiment(experiment::cli::ExperimentArgs),
+    /// Combine the folders of an experiment's shards into one, then write the report.
+    Merge(experiment::cli::MergeArgs),
+    /// Write the report (CSV tables, plots, report.md) of a finished experiment folder.
+    Report(experiment::cli::ReportArgs),
 }
 
 #[derive(Args)]
@@ -152,6 +159,9 @@ fn real_main() -> Result<()> {
     match Cli::parse().command {
         Command::Train(a) => print_run(&match_options(a, true)?)?,
         Command::Eval(a) => print_run(&match_options(a, false)?)?,
+        Command::Experiment(a) => a.run()?,
+        Command::Merge(a) => a.run()?,
+        Command::Report(a) => a.run()?,
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
         Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
         Command::Bench {

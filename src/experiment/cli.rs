@@ -1,0 +1,177 @@
+//! The `experiment`, `merge` and `report` subcommands: their flags (clap) and what they
+//! print. `main.rs` only routes to them.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use super::merge::merge;
+use super::report::{Report, write_report};
+use super::{ExperimentError, ExperimentOptions, Manifest, Shard, experiment, file_err};
+use crate::logic::config::{SimConfig, TeamKind};
+
+/// Flags of `aspl-soccer experiment`.
+#[derive(Args, Debug)]
+pub struct ExperimentArgs {
+    /// Team sizes (robots per team, 1 to 11), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "1,3,5,11")]
+    pub team_sizes: Vec<usize>,
+    /// Games per run.
+    #[arg(long, default_value_t = 1000)]
+    pub games: u32,
+    /// Seeds per team size (seed index k plays with seed base + k, sides swapped on odd k).
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u32,
+    /// The experiment folder (resumed if it holds this experiment already).
+    #[arg(long, default_value = "runs/paper")]
+    pub out: PathBuf,
+    /// Worker threads, one run each. Default: all cores.
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// A RON config file (see `aspl-soccer config`); team sizes, kinds and seeds are set per run.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Run only shard K of N (K from 1), e.g. one task of a cluster job array.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// The algorithm playing blue on even seeds. Default: the config's blue kind (aspl).
+    #[arg(long)]
+    pub blue: Option<TeamKind>,
+    /// The algorithm playing yellow on even seeds. Default: the config's yellow kind (q).
+    #[arg(long)]
+    pub yellow: Option<TeamKind>,
+    /// Base seed. Default: the config's (7).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Decision cycles per game. Default: the config's (3000).
+    #[arg(long)]
+    pub cycles: Option<u32>,
+    /// Games per block of curve.csv (the paper: 20).
+    #[arg(long, default_value_t = 20)]
+    pub block: u32,
+    /// No progress bars and no line per finished run.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Flags of `aspl-soccer merge`.
+#[derive(Args, Debug)]
+pub struct MergeArgs {
+    /// The shard folders.
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// The merged experiment folder.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Flags of `aspl-soccer report`.
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// A finished experiment folder.
+    pub dir: PathBuf,
+}
+
+impl ExperimentArgs {
+    /// The options these flags ask for.
+    pub fn options(&self) -> Result<ExperimentOptions, ExperimentError> {
+        let mut config = match &self.config {
+            Some(p) => {
+                let text = std::fs::read_to_string(p)
+                    .map_err(|e| file_err(p, format!("cannot read config: {e}")))?;
+                SimConfig::from_ron(&text).map_err(|e| file_err(p, e))?
+            }
+            None => SimConfig::default(),
+        };
+        if let Some(s) = self.seed {
+            config.seed = s;
+        }
+        if let Some(c) = self.cycles {
+            config.cycles_per_game = c;
+        }
+        let matchup = [
+            self.blue.unwrap_or(config.blue.kind),
+            self.yellow.unwrap_or(config.yellow.kind),
+        ];
+        let manifest = Manifest::new(
+            &config,
+            &self.team_sizes,
+            self.seeds,
+            self.games,
+            self.block,
+            matchup,
+        )?;
+        let jobs = self
+            .jobs
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        Ok(ExperimentOptions {
+            manifest,
+            out: self.out.clone(),
+            jobs,
+            shard: self.shard,
+            progress: !self.quiet,
+        })
+    }
+
+    /// Runs the experiment and prints what it did.
+    pub fn run(&self) -> Result<(), ExperimentError> {
+        let opts = self.options()?;
+        let o = experiment(&opts)?;
+        println!(
+            "{} runs played ({} of them redone), {} already finished, in {:.0} s on {} worker thread(s)",
+            o.ran, o.redone, o.skipped, o.wall_seconds, opts.jobs
+        );
+        match &o.report {
+            Some(r) => print_report(r, &opts.out),
+            None => println!(
+                "{} runs of the experiment are not finished yet (other shards): {}\n\
+                 combine the shard folders with `aspl-soccer merge SHARD... --out DIR`",
+                o.missing.len(),
+                o.missing.join(", ")
+            ),
+        }
+        Ok(())
+    }
+}
+
+impl MergeArgs {
+    /// Merges and prints what it did; runs missing from every shard are an error.
+    pub fn run(&self) -> Result<(), ExperimentError> {
+        let o = merge(&self.shards, &self.out)?;
+        println!(
+            "merged into {}: {} runs copied, {} already there",
+            self.out.display(),
+            o.copied,
+            o.present
+        );
+        match &o.report {
+            Some(r) => {
+                print_report(r, &self.out);
+                Ok(())
+            }
+            None => Err(ExperimentError::Invalid(format!(
+                "{} runs are finished in none of the folders: {}; run their shards (or \
+                 `aspl-soccer experiment` with the same arguments on {}) and merge again",
+                o.missing.len(),
+                o.missing.join(", "),
+                self.out.display()
+            ))),
+        }
+    }
+}
+
+impl ReportArgs {
+    /// Writes the report and prints its claims.
+    pub fn run(&self) -> Result<(), ExperimentError> {
+        let r = write_report(&self.dir)?;
+        print_report(&r, &self.dir);
+        Ok(())
+    }
+}
+
+fn print_report(r: &Report, dir: &std::path::Path) {
+    for c in &r.claims {
+        println!("{}: {} -> {}", c.claim, c.measured, c.verdict.label());
+    }
+    println!("report: {}", dir.join("report.md").display());
+}
