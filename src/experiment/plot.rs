@@ -98,6 +98,9 @@ fn render(
         let mut enc = png::Encoder::new(&mut png_bytes, w, h);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
+        // Plots are flat colours: the best deflate with adaptive filters keeps them small.
+        enc.set_compression(png::Compression::Best);
+        enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
         let mut writer = enc.write_header().map_err(plot_err)?;
         writer.write_image_data(&rgb).map_err(plot_err)?;
     }
@@ -147,6 +150,8 @@ fn draw_bands<DB: DrawingBackend>(
         .map_err(e)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .y_label_formatter(&|y| format!("{y:.0}"))
         .x_desc(x_desc)
         .y_desc(y_desc)
         .label_style(("sans-serif", 15))
@@ -247,6 +252,7 @@ fn draw_bars<DB: DrawingBackend>(
         let mut mesh = chart.configure_mesh();
         mesh.disable_x_mesh()
             .x_labels(0)
+            .y_label_formatter(&|y| format!("{y:.0}"))
             .label_style(("sans-serif", 14))
             .light_line_style(RGBColor(235, 235, 235));
         if i == 0 {
