@@ -8,12 +8,14 @@
 //! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
 //! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
+//! - [`experiment`]: the paper's study: many runs in parallel or in shards, and its report.
 //! - [`front`]: the app's model of a running match (no window), and `app` (feature `gui`):
 //!   the desktop and browser app around it.
 
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod bench;
+pub mod experiment;
 pub mod front;
 pub mod logic;
 pub mod run;
