@@ -509,7 +509,7 @@ impl Front {
     pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
         self.frame += 1;
         let per_cycle = self.config.steps_per_cycle;
-        let mut target = if self.pending_cycles > 0 {
+        let target = if self.pending_cycles > 0 {
             let n = self.pending_cycles * per_cycle;
             self.pending_cycles = 0;
             self.owed_steps = 0.0;
@@ -528,7 +528,20 @@ impl Front {
             None
         };
         // Even at a fixed speed, a frame never simulates for longer than its budget.
-        let start = Instant::now();
+        self.run(target, Some(Instant::now() + budget))
+    }
+
+    /// Runs `steps` physics steps at once, whatever the speed (tests, benchmarks).
+    pub fn run_steps(&mut self, steps: u32) {
+        self.run(Some(steps), None);
+    }
+
+    /// The stepping loop behind [`Front::advance`] and [`Front::run_steps`]: up to `limit`
+    /// steps (unbounded if `None`), stopping at the first cycle boundary past `deadline`.
+    /// Holds `FixedUpdate` out of the world, as [`crate::sim::play_game`] does, records
+    /// what each step leaves for the view, and expires old marks.
+    fn run(&mut self, limit: Option<u32>, deadline: Option<Instant>) -> u32 {
+        let per_cycle = self.config.steps_per_cycle;
         let mut done = 0u32;
         let (frame, base) = (self.frame, self.steps_total);
         let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
@@ -536,14 +549,10 @@ impl Front {
             .world_mut()
             .schedule_scope(FixedUpdate, |world, schedule| {
                 let mut ball = world.query_filtered::<&Transform, With<Ball>>();
-                loop {
-                    if let Some(n) = target {
-                        if done >= n {
-                            break;
-                        }
-                    } else if done.is_multiple_of(per_cycle) && start.elapsed() >= budget {
-                        break;
-                    }
+                while limit.is_none_or(|n| done < n)
+                    && !(done.is_multiple_of(per_cycle)
+                        && deadline.is_some_and(|d| Instant::now() >= d))
+                {
                     schedule.run(world);
                     done += 1;
                     let at = ball
@@ -551,12 +560,6 @@ impl Front {
                         .map_or(Vec2::ZERO, |t| t.translation.truncate());
                     let step = base + u64::from(done);
                     record_step(world, at, frame, step, trail, kicks, collisions);
-                    if target.is_some()
-                        && done.is_multiple_of(per_cycle)
-                        && start.elapsed() >= budget
-                    {
-                        target = Some(done);
-                    }
                 }
             });
         self.steps_total += u64::from(done);
@@ -567,25 +570,6 @@ impl Front {
             frame - c.frame < MARK_FRAMES * 2 / 3 && step - c.step < MARK_STEPS * 2 / 3
         });
         done
-    }
-
-    /// Runs `steps` physics steps at once, whatever the speed (tests, benchmarks).
-    pub fn run_steps(&mut self, steps: u32) {
-        let (frame, base) = (self.frame, self.steps_total);
-        let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
-        self.sim
-            .world_mut()
-            .schedule_scope(FixedUpdate, |world, schedule| {
-                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
-                for i in 1..=u64::from(steps) {
-                    schedule.run(world);
-                    let at = ball
-                        .single(world)
-                        .map_or(Vec2::ZERO, |t| t.translation.truncate());
-                    record_step(world, at, frame, base + i, trail, kicks, collisions);
-                }
-            });
-        self.steps_total += u64::from(steps);
     }
 
     /// Every robot as the view draws it, in canonical order.

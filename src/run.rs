@@ -184,7 +184,8 @@ fn rate(num: u32, den: u32) -> Option<f64> {
     (den > 0).then(|| f64::from(num) / f64::from(den))
 }
 
-fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
+/// The row of `curve.csv` for one block of games (`games`: played up to its end).
+pub fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
     let mut t = [TeamStats::default(), TeamStats::default()];
     let mut all = 0;
     for r in reports {

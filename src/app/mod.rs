@@ -239,8 +239,8 @@ fn simulate(
         0.9 * stats.overhead + 0.1 * overhead
     };
     let budget = if front.speed == Speed::Max {
-        // 60 fps when drawing is cheap; when it is not (software rendering), the
-        // simulation still gets more of the frame than the drawing does.
+        // Aims at 60 fps when drawing is cheap; when it is not (software rendering), the
+        // simulation still gets twice the drawing's time.
         (1.0 / 60.0 - stats.overhead)
             .max(2.0 * stats.overhead)
             .clamp(0.004, 0.2)

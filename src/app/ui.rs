@@ -13,7 +13,7 @@ use crate::front::{Front, Speed, UiAction};
 use crate::logic::aspl::{DP, FP, LEVELS, Level};
 use crate::logic::config::TeamKind;
 use crate::logic::pitch::Team;
-use crate::sim::GameReport;
+use crate::run::{CurveRow, curve_row};
 
 /// Team sizes the panel offers.
 const TEAM_SIZES: [usize; 4] = [1, 3, 5, 11];
@@ -62,6 +62,7 @@ fn panel(
     mut width: ResMut<PanelWidth>,
     mut help: ResMut<HelpOpen>,
     stats: Res<FrameStats>,
+    cache: Res<ViewCache>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
     let mut root = egui::Ui::new(
@@ -88,7 +89,7 @@ fn panel(
                     .show(ui, |ui| weights_section(ui, &mut front));
                 egui::CollapsingHeader::new("Learning")
                     .default_open(false)
-                    .show(ui, |ui| learning_section(ui, &mut front));
+                    .show(ui, |ui| learning_section(ui, &mut front, &cache));
                 egui::CollapsingHeader::new("Live plots")
                     .default_open(true)
                     .show(ui, |ui| plots_section(ui, &front));
@@ -337,7 +338,7 @@ fn weights_section(ui: &mut egui::Ui, front: &mut Front) {
     ui.label("Changes take effect on the next decision cycle.");
 }
 
-fn learning_section(ui: &mut egui::Ui, front: &mut Front) {
+fn learning_section(ui: &mut egui::Ui, front: &mut Front, cache: &ViewCache) {
     let d = crate::logic::qlearning::LearnConfig::default();
     let l = &mut front.draft.learning;
     slider(ui, &mut l.alpha, 0.01..=1.0, "α", d.alpha);
@@ -356,7 +357,7 @@ fn learning_section(ui: &mut egui::Ui, front: &mut Front) {
     if ui.button("Reset learning").clicked() {
         front.apply(UiAction::ResetLearning);
     }
-    let robots = front.robots();
+    let robots = &cache.robots;
     for team in Team::BOTH {
         let learners: Vec<String> = robots
             .iter()
@@ -380,41 +381,13 @@ fn learning_section(ui: &mut egui::Ui, front: &mut Front) {
     }
 }
 
-/// Per block of `BLOCK` games (the last one partial): blue and yellow of `f`.
-fn blocks(log: &[GameReport], f: impl Fn(&GameReport, usize) -> f64) -> [Vec<[f64; 2]>; 2] {
-    let per_team = |team: usize| {
-        log.chunks(BLOCK)
-            .enumerate()
-            .map(|(i, c)| {
-                let x = (i * BLOCK + c.len()) as f64;
-                [x, c.iter().map(|g| f(g, team)).sum::<f64>()]
-            })
+/// Per team, the points `(games, y)` of the blocks where `y` is defined.
+fn series(rows: &[CurveRow], y: impl Fn(&CurveRow) -> [Option<f64>; 2]) -> [Vec<[f64; 2]>; 2] {
+    [0, 1].map(|t| {
+        rows.iter()
+            .filter_map(|r| y(r)[t].map(|v| [f64::from(r.games), v]))
             .collect()
-    };
-    [per_team(0), per_team(1)]
-}
-
-fn rate_blocks(
-    log: &[GameReport],
-    num: impl Fn(&GameReport, usize) -> u32,
-    den: impl Fn(&GameReport, usize) -> u32,
-) -> [Vec<[f64; 2]>; 2] {
-    let per_team = |team: usize| {
-        log.chunks(BLOCK)
-            .enumerate()
-            .filter_map(|(i, c)| {
-                let n: u32 = c.iter().map(|g| num(g, team)).sum();
-                let d: u32 = c.iter().map(|g| den(g, team)).sum();
-                (d > 0).then(|| {
-                    [
-                        (i * BLOCK + c.len()) as f64,
-                        100.0 * f64::from(n) / f64::from(d),
-                    ]
-                })
-            })
-            .collect()
-    };
-    [per_team(0), per_team(1)]
+    })
 }
 
 fn two_lines(ui: &mut egui::Ui, id: &str, y_label: &str, series: [Vec<[f64; 2]>; 2]) {
@@ -436,6 +409,13 @@ fn two_lines(ui: &mut egui::Ui, id: &str, y_label: &str, series: [Vec<[f64; 2]>;
 
 fn plots_section(ui: &mut egui::Ui, front: &Front) {
     let log = front.log();
+    // The rows `train` writes to curve.csv, one per block (the last one partial).
+    let rows: Vec<CurveRow> = log
+        .chunks(BLOCK)
+        .enumerate()
+        .map(|(i, c)| curve_row(i as u32 + 1, (i * BLOCK + c.len()) as u32, c))
+        .collect();
+    let pct = |v: Option<f64>| v.map(|x| 100.0 * x);
     ui.label(format!(
         "{} games played; points are blocks of {BLOCK} games (the last one partial).",
         log.len()
@@ -445,44 +425,55 @@ fn plots_section(ui: &mut egui::Ui, front: &Front) {
         ui,
         "goals",
         "goals",
-        blocks(log, |g, t| f64::from(g.stats.teams[t].goals)),
+        series(&rows, |r| {
+            [
+                Some(f64::from(r.blue_goals)),
+                Some(f64::from(r.yellow_goals)),
+            ]
+        }),
     );
     ui.label("Shot success, % of shots");
     two_lines(
         ui,
         "shots",
         "%",
-        rate_blocks(
-            log,
-            |g, t| g.stats.teams[t].shots_scored,
-            |g, t| g.stats.teams[t].shots,
-        ),
+        series(&rows, |r| {
+            [pct(r.blue_shot_success), pct(r.yellow_shot_success)]
+        }),
     );
     ui.label("Pass success, % of passes");
     two_lines(
         ui,
         "passes",
         "%",
-        rate_blocks(
-            log,
-            |g, t| g.stats.teams[t].passes_completed,
-            |g, t| g.stats.teams[t].passes,
-        ),
+        series(&rows, |r| {
+            [pct(r.blue_pass_success), pct(r.yellow_pass_success)]
+        }),
     );
     ui.label("Own-team collisions per block");
     two_lines(
         ui,
         "collisions",
         "collisions",
-        blocks(log, |g, t| f64::from(g.stats.teams[t].collisions_own)),
+        series(&rows, |r| {
+            [
+                Some(f64::from(r.blue_collisions)),
+                Some(f64::from(r.yellow_collisions)),
+            ]
+        }),
     );
-    ui.label("Q-table states visited");
-    let states = [0, 1].map(|t| {
-        log.iter()
-            .map(|g| [f64::from(g.game + 1), g.states_visited[t] as f64])
-            .collect::<Vec<_>>()
-    });
-    two_lines(ui, "states", "states", states);
+    ui.label("Q-table states visited (at each block's end)");
+    two_lines(
+        ui,
+        "states",
+        "states",
+        series(&rows, |r| {
+            [
+                Some(r.blue_states_visited as f64),
+                Some(r.yellow_states_visited as f64),
+            ]
+        }),
+    );
     ui.label("Levels chosen, % of decisions (all games and this one)");
     let current = front.game_stats().clone();
     Plot::new("levels")
