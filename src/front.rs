@@ -41,10 +41,25 @@ pub const EMBEDDED_POLICIES: [&[u8]; 2] = [
 
 /// The text of an embedded (gzipped) policy file.
 pub fn embedded_policy_text(team: Team) -> std::io::Result<String> {
-    use std::io::Read;
-    let mut text = String::new();
-    flate2::read::GzDecoder::new(EMBEDDED_POLICIES[team.index()]).read_to_string(&mut text)?;
-    Ok(text)
+    file_text(EMBEDDED_POLICIES[team.index()])
+}
+
+/// A config or policy file's text: gzipped files (as `assets/policies/` holds) are unpacked,
+/// anything else must be UTF-8.
+pub fn file_text(bytes: &[u8]) -> std::io::Result<String> {
+    use std::io::{Error, ErrorKind, Read};
+    if bytes.starts_with(&[0x1f, 0x8b]) {
+        let mut text = String::new();
+        flate2::read::GzDecoder::new(bytes).read_to_string(&mut text)?;
+        Ok(text)
+    } else {
+        String::from_utf8(bytes.to_vec()).map_err(|e| {
+            Error::new(
+                ErrorKind::InvalidData,
+                format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
+            )
+        })
+    }
 }
 
 /// How fast the simulation runs against the wall clock.
@@ -114,14 +129,15 @@ pub enum UiAction {
     ResetLearning,
     /// Read a RON config file into the draft and rebuild.
     LoadConfig(std::path::PathBuf),
-    /// A config's text (from a browser file picker); rebuilds.
-    LoadConfigText(String),
+    /// A config file's contents (from the browser's file picker), named for the messages;
+    /// rebuilds.
+    LoadConfigBytes(String, Vec<u8>),
     /// Write the running config as RON.
     SaveConfig(std::path::PathBuf),
     /// Load a team's policy from a file.
     LoadPolicy(Team, std::path::PathBuf),
-    /// A policy file's text (from a browser file picker).
-    LoadPolicyText(Team, String),
+    /// A policy file's contents (from the browser's file picker), named for the messages.
+    LoadPolicyBytes(Team, String, Vec<u8>),
     /// Save a team's policy (the same format `train` writes).
     SavePolicy(Team, std::path::PathBuf),
     /// Fresh, untrained tables for a team.
@@ -413,21 +429,21 @@ impl Front {
                     ..Default::default()
                 };
             }
-            UiAction::LoadConfig(path) => match std::fs::read_to_string(&path) {
-                Ok(text) => self.load_config_text(&text, &path.display().to_string()),
+            UiAction::LoadConfig(path) => match std::fs::read(&path) {
+                Ok(bytes) => self.load_config_bytes(&path.display().to_string(), &bytes),
                 Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
             },
-            UiAction::LoadConfigText(text) => self.load_config_text(&text, "the config"),
+            UiAction::LoadConfigBytes(name, bytes) => self.load_config_bytes(&name, &bytes),
             UiAction::SaveConfig(path) => {
                 let r = write_atomic(&path, self.config.to_ron().as_bytes());
                 self.report(r.map(|()| format!("saved the config to {}", path.display())));
             }
-            UiAction::LoadPolicy(team, path) => match std::fs::read_to_string(&path) {
-                Ok(text) => self.load_policy_text(team, &text, &path.display().to_string()),
+            UiAction::LoadPolicy(team, path) => match std::fs::read(&path) {
+                Ok(bytes) => self.load_policy_bytes(team, &path.display().to_string(), &bytes),
                 Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
             },
-            UiAction::LoadPolicyText(team, text) => {
-                self.load_policy_text(team, &text, "the policy file");
+            UiAction::LoadPolicyBytes(team, name, bytes) => {
+                self.load_policy_bytes(team, &name, &bytes);
             }
             UiAction::SavePolicy(team, path) => match self.policy_json(team) {
                 Some(json) => {
@@ -677,11 +693,13 @@ impl Front {
         (self.config.team(team).size > 0).then_some(RobotId { team, number: 1 })
     }
 
-    fn fail(&mut self, text: String) {
+    /// Shows a failure in the panel.
+    pub fn fail(&mut self, text: String) {
         self.message = Some(Message { text, error: true });
     }
 
-    fn report<E: std::fmt::Display>(&mut self, r: Result<String, E>) {
+    /// Shows what happened (or why not) in the panel.
+    pub fn report<E: std::fmt::Display>(&mut self, r: Result<String, E>) {
         self.message = Some(match r {
             Ok(text) => Message { text, error: false },
             Err(e) => Message {
@@ -718,6 +736,20 @@ impl Front {
 
     fn set_games_before(&mut self) {
         set_games_before(self.sim.world_mut());
+    }
+
+    fn load_config_bytes(&mut self, what: &str, bytes: &[u8]) {
+        match file_text(bytes) {
+            Ok(text) => self.load_config_text(&text, what),
+            Err(e) => self.fail(format!("cannot read {what}: {e}")),
+        }
+    }
+
+    fn load_policy_bytes(&mut self, team: Team, what: &str, bytes: &[u8]) {
+        match file_text(bytes) {
+            Ok(text) => self.load_policy_text(team, &text, what),
+            Err(e) => self.fail(format!("cannot read {what}: {e}")),
+        }
     }
 
     fn load_config_text(&mut self, text: &str, what: &str) {

@@ -8,13 +8,16 @@
 //! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
 //! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
-//! - [`experiment`]: the paper's study: many runs in parallel or in shards, and its report.
+//! - `experiment` and `bench` (not in the browser build): the paper's study, many runs in
+//!   parallel or in shards, with its report; the benchmark against bare rapier.
 //! - [`front`]: the app's model of a running match (no window), and `app` (feature `gui`):
-//!   the desktop and browser app around it.
+//!   the desktop and browser app around it (`app::web`: the page's side, wasm32 only).
 
 #[cfg(feature = "gui")]
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod experiment;
 pub mod front;
 pub mod logic;

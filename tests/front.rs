@@ -124,8 +124,9 @@ fn bad_files_end_in_a_message_and_leave_the_match_alone() {
     std::fs::write(&ron, "(seed: \"seven\")").unwrap();
     f.apply(UiAction::LoadConfig(ron));
     assert!(error_text(&f).contains("invalid config"), "{:?}", f.message);
-    f.apply(UiAction::LoadConfigText(
-        "(blue: (kind: aspl, size: 40))".into(),
+    f.apply(UiAction::LoadConfigBytes(
+        "big.ron".into(),
+        b"(blue: (kind: aspl, size: 40))".to_vec(),
     ));
     assert!(error_text(&f).contains("blue.size"), "{:?}", f.message);
 
@@ -254,4 +255,37 @@ fn the_app_starts_on_the_embedded_trained_policies_learning_on() {
     assert!(!f.inspect(blue1).unwrap().learning);
     f.apply(UiAction::SetLearning(Team::Blue, true));
     assert!(f.inspect(blue1).unwrap().learning);
+}
+
+#[test]
+fn policy_files_may_be_gzipped_and_bad_bytes_are_named() {
+    use aspl_soccer::front::EMBEDDED_POLICIES;
+    let mut f = Front::new(SimConfig::default(), [None, None]).unwrap();
+    let gz = EMBEDDED_POLICIES[0].to_vec();
+    f.apply(UiAction::LoadPolicyBytes(
+        Team::Blue,
+        "blue.policy.json.gz".into(),
+        gz.clone(),
+    ));
+    assert!(!f.message.as_ref().unwrap().error, "{:?}", f.message);
+    let trained = f.policies()[0].as_ref().unwrap().games_trained;
+    assert!(trained >= 100, "{trained}");
+
+    let before = f.policies().clone();
+    f.apply(UiAction::LoadPolicyBytes(
+        Team::Yellow,
+        "cut.json.gz".into(),
+        gz[..gz.len() / 2].to_vec(),
+    ));
+    assert!(
+        error_text(&f).contains("cannot read cut.json.gz"),
+        "{:?}",
+        f.message
+    );
+    f.apply(UiAction::LoadConfigBytes(
+        "photo.ron".into(),
+        vec![b'(', 0xff, 0xfe, b')'],
+    ));
+    assert!(error_text(&f).contains("not UTF-8"), "{:?}", f.message);
+    assert_eq!(f.policies(), &before);
 }

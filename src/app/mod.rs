@@ -21,6 +21,8 @@ use crate::logic::pitch::{Pitch, RobotId};
 mod input;
 mod ui;
 mod view;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use view::{BALL_ORANGE, BLUE, PITCH_GREEN, YELLOW};
 
@@ -210,6 +212,8 @@ pub fn run(options: AppOptions) -> AppExit {
             .chain(),
     );
     app.add_plugins((input::plugin, view::plugin, ui::plugin));
+    #[cfg(target_arch = "wasm32")]
+    app.add_plugins(web::plugin);
     app.add_systems(
         Update,
         (
@@ -221,9 +225,37 @@ pub fn run(options: AppOptions) -> AppExit {
     app.run()
 }
 
-/// Advances the match by this frame's share and refreshes the view cache. At "max" the
-/// budget is at least twice what the rest of the frame costs, so drawing takes at most a
-/// third of the time; at a fixed speed it only stops a slow frame from snowballing.
+/// How much of a frame the simulation may take (s): at "max", what is left of a 60 Hz frame
+/// after drawing, but at least `draw_factor` times the drawing's time, within `max_range`;
+/// at a fixed speed at most `fixed`, which stops a slow frame from snowballing (the match
+/// then runs slower than the speed asks for, and the frame rate holds).
+struct FrameBudget {
+    draw_factor: f32,
+    max_range: (f32, f32),
+    fixed: f32,
+}
+
+/// On the desktop the simulation gets twice the drawing's time even when drawing is slow
+/// (software rendering), so "max" stays above half the headless speed.
+#[cfg(not(target_arch = "wasm32"))]
+const BUDGET: FrameBudget = FrameBudget {
+    draw_factor: 2.0,
+    max_range: (0.004, 0.2),
+    fixed: 0.05,
+};
+
+/// In the browser the page must stay responsive: where drawing is slow (software WebGL) the
+/// simulation takes at most half the drawing's time, so the frame rate stays at two thirds
+/// of what drawing alone allows, and never more than 100 ms (40 ms at a fixed speed).
+#[cfg(target_arch = "wasm32")]
+const BUDGET: FrameBudget = FrameBudget {
+    draw_factor: 0.5,
+    max_range: (0.004, 0.1),
+    fixed: 0.04,
+};
+
+/// Advances the match by this frame's share (within [`BUDGET`]) and refreshes the view
+/// cache.
 fn simulate(
     time: Res<Time<Real>>,
     mut front: NonSendMut<Front>,
@@ -239,13 +271,11 @@ fn simulate(
         0.9 * stats.overhead + 0.1 * overhead
     };
     let budget = if front.speed == Speed::Max {
-        // Aims at 60 fps when drawing is cheap; when it is not (software rendering), the
-        // simulation still gets twice the drawing's time.
         (1.0 / 60.0 - stats.overhead)
-            .max(2.0 * stats.overhead)
-            .clamp(0.004, 0.2)
+            .max(BUDGET.draw_factor * stats.overhead)
+            .clamp(BUDGET.max_range.0, BUDGET.max_range.1)
     } else {
-        0.05
+        BUDGET.fixed
     };
     let started = bevy::platform::time::Instant::now();
     let steps = front.advance(time.delta(), Duration::from_secs_f32(budget));

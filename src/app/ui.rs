@@ -23,7 +23,15 @@ const BLOCK: usize = 20;
 /// The panel's own state: file paths being typed, the seed field.
 #[derive(Resource, Clone, Debug)]
 pub struct PanelState {
+    #[cfg_attr(
+        target_arch = "wasm32",
+        allow(dead_code, reason = "no paths in the browser")
+    )]
     config_path: String,
+    #[cfg_attr(
+        target_arch = "wasm32",
+        allow(dead_code, reason = "no paths in the browser")
+    )]
     policy_paths: [String; 2],
     seed_text: String,
 }
@@ -584,6 +592,39 @@ fn inspector_section(ui: &mut egui::Ui, front: &mut Front) {
     });
 }
 
+/// In the browser: downloads and the file picker instead of paths.
+#[cfg(target_arch = "wasm32")]
+fn files_section(ui: &mut egui::Ui, front: &mut Front, _state: &mut PanelState) {
+    use super::web::{FileKind, Request, request};
+    ui.label("Config (RON)");
+    ui.horizontal(|ui| {
+        if ui.button("Open…").clicked() {
+            request(Request::Open(FileKind::Config));
+        }
+        if ui.button("Download").clicked() {
+            request(Request::Save(FileKind::Config));
+        }
+    });
+    for team in Team::BOTH {
+        ui.colored_label(
+            to_egui(team_color(team)),
+            format!("{} policy (JSON, as `train` writes; .gz too)", team.name()),
+        );
+        ui.horizontal(|ui| {
+            if ui.button("Open…").clicked() {
+                request(Request::Open(FileKind::Policy(team)));
+            }
+            if ui.button("Download").clicked() {
+                request(Request::Save(FileKind::Policy(team)));
+            }
+            if ui.button("Forget (untrained)").clicked() {
+                front.apply(UiAction::ForgetPolicy(team));
+            }
+        });
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn files_section(ui: &mut egui::Ui, front: &mut Front, state: &mut PanelState) {
     ui.label("Config (RON)");
     ui.text_edit_singleline(&mut state.config_path);

@@ -1,0 +1,286 @@
+//! The page's side of the browser app (wasm32 only): the options in the URL, the progress
+//! marker the page and the browser test read, downloads and the file picker.
+//!
+//! - The URL takes the desktop flags: `?team-size=11&speed=max&overlays=all`.
+//! - Every frame the app writes `data-aspl-frames`, `data-aspl-cycles` (decision cycles
+//!   simulated since the page loaded), `data-aspl-cps` (cycles per second over the last
+//!   second), `data-aspl-team-size` and `data-aspl-message` (the panel's last message) on
+//!   `<body>`; the first frame also logs `aspl-soccer: first frame after N ms` to the console.
+//! - Files: "Save" downloads the config (`aspl-soccer.ron`) or a policy
+//!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker
+//!   (gzipped files are unpacked). The page's script reaches the same requests through the
+//!   functions the module exports (`save`, `open`, `load`; see `src/main.rs`).
+
+use std::cell::RefCell;
+
+use bevy::prelude::*;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+
+use super::{AppOptions, AppSystems, FrameStats};
+use crate::front::{Front, Speed, UiAction};
+use crate::logic::pitch::Team;
+
+/// A file the browser app can save or open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// The running config, as RON.
+    Config,
+    /// A team's policy, as JSON (the format `train` writes).
+    Policy(Team),
+}
+
+impl FileKind {
+    /// Parses the page script's name for a file: `config`, `blue` or `yellow`.
+    pub fn parse(s: &str) -> Result<FileKind, String> {
+        match s {
+            "config" => Ok(FileKind::Config),
+            "blue" => Ok(FileKind::Policy(Team::Blue)),
+            "yellow" => Ok(FileKind::Policy(Team::Yellow)),
+            _ => Err(format!(
+                "unknown file kind `{s}`: use config, blue or yellow"
+            )),
+        }
+    }
+
+    /// The name a download gets.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            FileKind::Config => "aspl-soccer.ron",
+            FileKind::Policy(Team::Blue) => "blue.policy.json",
+            FileKind::Policy(Team::Yellow) => "yellow.policy.json",
+        }
+    }
+
+    fn accept(self) -> &'static str {
+        match self {
+            FileKind::Config => ".ron,.txt,.gz",
+            FileKind::Policy(_) => ".json,.gz",
+        }
+    }
+}
+
+/// A request from the panel or the page's script, carried out by [`serve_requests`] on the
+/// next frame (the exported functions cannot reach the world).
+#[derive(Clone, Debug)]
+pub enum Request {
+    /// Download a file.
+    Save(FileKind),
+    /// Show the file picker for a file.
+    Open(FileKind),
+    /// Load a file's contents (from the picker or the page's script), with its name.
+    Load(FileKind, String, Vec<u8>),
+    /// A picked file that could not be read.
+    Failed(String),
+}
+
+thread_local! {
+    static REQUESTS: RefCell<Vec<Request>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Queues a request for the next frame.
+pub fn request(r: Request) {
+    REQUESTS.with(|q| q.borrow_mut().push(r));
+}
+
+/// Starts the app with the options in the page's URL.
+pub fn start() {
+    let (options, problems) = options_from_url();
+    for p in &problems {
+        web_sys::console::warn_1(&format!("aspl-soccer: {p}").into());
+    }
+    super::run(options);
+}
+
+fn window() -> Option<web_sys::Window> {
+    web_sys::window()
+}
+
+/// The app's options from the URL's query (`team-size`, `speed`, `overlays=all`), and what
+/// was wrong with it (those parameters are left at their defaults).
+fn options_from_url() -> (AppOptions, Vec<String>) {
+    let search = window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default();
+    parse_query(&search)
+}
+
+/// [`options_from_url`] on a query string such as `?team-size=3&speed=max`.
+pub fn parse_query(search: &str) -> (AppOptions, Vec<String>) {
+    let mut options = AppOptions::default();
+    let mut problems = Vec::new();
+    for pair in search.trim_start_matches('?').split('&') {
+        if pair.is_empty() {
+            continue;
+        }
+        let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+        match key {
+            "team-size" => match value.parse::<usize>() {
+                Ok(n) if (1..=11).contains(&n) => options.team_size = Some(n),
+                _ => problems.push(format!("team-size={value}: not a team size from 1 to 11")),
+            },
+            "speed" => match value {
+                "1x" => options.speed = Some(Speed::X1),
+                "4x" => options.speed = Some(Speed::X4),
+                "16x" => options.speed = Some(Speed::X16),
+                "max" => options.speed = Some(Speed::Max),
+                _ => problems.push(format!("speed={value}: use 1x, 4x, 16x or max")),
+            },
+            "overlays" if value == "all" => options.all_overlays = true,
+            _ => problems.push(format!(
+                "`{pair}` in the URL is not understood (team-size, speed, overlays=all)"
+            )),
+        }
+    }
+    (options, problems)
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(Update, serve_requests.in_set(AppSystems::Input));
+    app.add_systems(Update, mark_progress.in_set(AppSystems::Record));
+}
+
+/// Carries out the queued requests.
+fn serve_requests(mut front: NonSendMut<Front>) {
+    let requests = REQUESTS.with(|q| std::mem::take(&mut *q.borrow_mut()));
+    for r in requests {
+        match r {
+            Request::Save(kind) => {
+                let text = match kind {
+                    FileKind::Config => Some(front.config().to_ron()),
+                    FileKind::Policy(team) => front.policy_json(team),
+                };
+                let Some(text) = text else {
+                    let FileKind::Policy(team) = kind else {
+                        unreachable!("a config always has a text")
+                    };
+                    let kind = front.config().team(team).kind;
+                    front.fail(format!(
+                        "{} is {}, which has no policy to save",
+                        team.name(),
+                        kind.name()
+                    ));
+                    continue;
+                };
+                let name = kind.file_name();
+                let r = download(name, text.as_bytes()).map(|()| format!("downloaded {name}"));
+                front.report(r);
+            }
+            Request::Open(kind) => {
+                if let Err(e) = open_picker(kind) {
+                    front.fail(e);
+                }
+            }
+            Request::Load(FileKind::Config, name, bytes) => {
+                front.apply(UiAction::LoadConfigBytes(name, bytes));
+            }
+            Request::Load(FileKind::Policy(team), name, bytes) => {
+                front.apply(UiAction::LoadPolicyBytes(team, name, bytes));
+            }
+            Request::Failed(e) => front.fail(e),
+        }
+    }
+}
+
+fn js_error(what: &str, e: JsValue) -> String {
+    let detail = e
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| e.as_string())
+        .unwrap_or_else(|| format!("{e:?}"));
+    format!("{what}: {detail}")
+}
+
+/// Offers `bytes` to the user as a download named `name`.
+fn download(name: &str, bytes: &[u8]) -> Result<(), String> {
+    let fail = |e| js_error(&format!("cannot download {name}"), e);
+    let document = window()
+        .and_then(|w| w.document())
+        .ok_or("cannot download: no document")?;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type("application/octet-stream");
+    let blob =
+        web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(fail)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
+    let a: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(fail)?
+        .dyn_into()
+        .map_err(|_| "cannot download: no anchor element".to_string())?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    // The download has started from the object URL; let it go a moment later.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    if let Some(w) = window() {
+        let _ =
+            w.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
+    }
+    Ok(())
+}
+
+/// Shows the browser's file picker; the chosen file arrives as a [`Request::Load`].
+fn open_picker(kind: FileKind) -> Result<(), String> {
+    let fail = |e| js_error("cannot open the file picker", e);
+    let document = window()
+        .and_then(|w| w.document())
+        .ok_or("cannot open the file picker: no document")?;
+    let input: web_sys::HtmlInputElement = document
+        .create_element("input")
+        .map_err(fail)?
+        .dyn_into()
+        .map_err(|_| "cannot open the file picker: no input element".to_string())?;
+    input.set_type("file");
+    input.set_accept(kind.accept());
+    let picked = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = picked.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            let read = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await;
+            request(match read {
+                Ok(buffer) => Request::Load(kind, name, js_sys::Uint8Array::new(&buffer).to_vec()),
+                Err(e) => Request::Failed(js_error(&format!("cannot read {name}"), e)),
+            });
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.click();
+    Ok(())
+}
+
+/// Writes the progress marker on `<body>` (see the module's documentation).
+fn mark_progress(front: NonSend<Front>, stats: Res<FrameStats>, mut first: Local<bool>) {
+    let Some(body) = window().and_then(|w| w.document()).and_then(|d| d.body()) else {
+        return;
+    };
+    let config = front.config();
+    let cycles = front.steps_total() / u64::from(config.steps_per_cycle.max(1));
+    let set = |k: &str, v: String| {
+        let _ = body.set_attribute(k, &v);
+    };
+    set("data-aspl-frames", stats.frames.to_string());
+    set("data-aspl-cycles", cycles.to_string());
+    set("data-aspl-cps", format!("{:.0}", stats.cycles_per_second));
+    set("data-aspl-team-size", config.blue.size.to_string());
+    set(
+        "data-aspl-message",
+        front
+            .message
+            .as_ref()
+            .map_or(String::new(), |m| m.text.clone()),
+    );
+    if !*first {
+        *first = true;
+        let ms = window()
+            .and_then(|w| w.performance())
+            .map_or(0.0, |p| p.now());
+        set("data-aspl-first-frame-ms", format!("{ms:.0}"));
+        info!("aspl-soccer: first frame after {ms:.0} ms");
+    }
+}

@@ -1,0 +1,273 @@
+//! The native command line: with no subcommand the desktop app (feature `gui`); otherwise
+//! train, evaluate, print or check the config, benchmark, and the experiment's verbs.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand};
+
+use aspl_soccer::bench::bench;
+use aspl_soccer::experiment;
+use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, SimConfig, TeamKind};
+use aspl_soccer::run::{RunOptions, run};
+
+/// Robot soccer with Action Selection Priority Levels and Q-learning.
+#[derive(Parser)]
+#[command(version, about, args_conflicts_with_subcommands = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    app: AppArgs,
+}
+
+/// The desktop app's flags (used when no subcommand is given).
+#[derive(Args)]
+struct AppArgs {
+    /// Start with this many robots per team (1 to 11) instead of 5.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=11))]
+    team_size: Option<u8>,
+    /// Start at this speed: 1x, 4x, 16x or max.
+    #[arg(long, value_parser = ["1x", "4x", "16x", "max"])]
+    speed: Option<String>,
+    /// Turn every overlay on.
+    #[arg(long)]
+    all_overlays: bool,
+    /// Quit after this many frames and print the frame time and cycles per second.
+    #[arg(long)]
+    frames: Option<u32>,
+    /// Save a PNG screenshot of the window after --frames frames (default 120), then quit.
+    #[arg(long, value_name = "PNG")]
+    screenshot: Option<PathBuf>,
+    /// Window size in logical pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    window: Option<(u32, u32)>,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once('x')
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
+    let parse = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|n| (200..=8192).contains(n))
+            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from 200 to 8192"))
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+#[cfg(feature = "gui")]
+fn run_app(a: AppArgs) -> Result<()> {
+    use aspl_soccer::front::Speed;
+    let speed = a.speed.as_deref().map(|s| match s {
+        "4x" => Speed::X4,
+        "16x" => Speed::X16,
+        "max" => Speed::Max,
+        _ => Speed::X1,
+    });
+    let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
+        team_size: a.team_size.map(usize::from),
+        speed,
+        all_overlays: a.all_overlays,
+        frames: a.frames,
+        screenshot: a.screenshot,
+        size: a.window,
+    });
+    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
+    Ok(())
+}
+
+#[cfg(not(feature = "gui"))]
+fn run_app(_: AppArgs) -> Result<()> {
+    anyhow::bail!(
+        "this build has no desktop app (built without the `gui` feature); \
+         use a subcommand such as `train` (see --help)"
+    )
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Play games and learn; write curve.csv, summary.json and the policies to --out.
+    Train(MatchArgs),
+    /// Play games with frozen, greedy policies (no learning); write curve.csv and summary.json.
+    Eval(MatchArgs),
+    /// Print the documented default config (RON), or check a config file.
+    Config {
+        /// Check this file instead: print the config it resolves to, or the error.
+        #[arg(long, value_name = "FILE")]
+        check: Option<PathBuf>,
+    },
+    /// Measure decision cycles per second against bare rapier, single-threaded.
+    Bench {
+        /// Team sizes to measure.
+        #[arg(long, value_delimiter = ',', default_value = "1,5,11")]
+        sizes: Vec<usize>,
+        /// Games per measurement.
+        #[arg(long, default_value_t = 2)]
+        games: u32,
+        /// Decision cycles per game.
+        #[arg(long, default_value_t = 3000)]
+        cycles: u32,
+        /// Runs per measurement; the fastest is reported.
+        #[arg(long, default_value_t = 3)]
+        repeats: u32,
+    },
+    /// Reproduce the paper: one training run per (team size, seed), in parallel, then the report.
+    Experiment(experiment::cli::ExperimentArgs),
+    /// Combine the folders of an experiment's shards into one, then write the report.
+    Merge(experiment::cli::MergeArgs),
+    /// Write the report (CSV tables, plots, report.md) of a finished experiment folder.
+    Report(experiment::cli::ReportArgs),
+}
+
+#[derive(Args)]
+struct MatchArgs {
+    /// Robots per team (both teams), 1 to 11. Default: the config's (5).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=11))]
+    team_size: Option<u8>,
+    /// Blue's kind: aspl, q, scripted or random. Default: the config's (aspl).
+    #[arg(long)]
+    blue: Option<TeamKind>,
+    /// Yellow's kind: aspl, q, scripted or random. Default: the config's (q).
+    #[arg(long)]
+    yellow: Option<TeamKind>,
+    /// Games to play.
+    #[arg(long, default_value_t = 100)]
+    games: u32,
+    /// Seed of every random draw. Default: the config's (7).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Decision cycles per game. Default: the config's (3000).
+    #[arg(long)]
+    cycles: Option<u32>,
+    /// The run folder.
+    #[arg(long, default_value = "runs/train")]
+    out: PathBuf,
+    /// A RON config file (see `aspl-soccer config`); the flags above override it.
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Start Blue from this policy file.
+    #[arg(long, value_name = "FILE")]
+    load_blue: Option<PathBuf>,
+    /// Start Yellow from this policy file.
+    #[arg(long, value_name = "FILE")]
+    load_yellow: Option<PathBuf>,
+    /// Games per row of curve.csv.
+    #[arg(long, default_value_t = 20)]
+    block: u32,
+    /// Overwrite results already in --out.
+    #[arg(long)]
+    force: bool,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+fn load_config(path: &Path) -> Result<SimConfig> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read config {}", path.display()))?;
+    SimConfig::from_ron(&text).with_context(|| format!("config {}", path.display()))
+}
+
+fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
+    let mut config = match &a.config {
+        Some(p) => load_config(p)?,
+        None => SimConfig::default(),
+    };
+    if let Some(n) = a.team_size {
+        config.blue.size = usize::from(n);
+        config.yellow.size = usize::from(n);
+    }
+    if let Some(k) = a.blue {
+        config.blue.kind = k;
+    }
+    if let Some(k) = a.yellow {
+        config.yellow.kind = k;
+    }
+    if let Some(s) = a.seed {
+        config.seed = s;
+    }
+    if let Some(c) = a.cycles {
+        config.cycles_per_game = c;
+    }
+    config.validate()?;
+    Ok(RunOptions {
+        config,
+        games: a.games,
+        block: a.block,
+        out: a.out,
+        force: a.force,
+        load: [a.load_blue, a.load_yellow],
+        learn,
+        progress: !a.quiet,
+    })
+}
+
+fn print_run(opts: &RunOptions) -> Result<()> {
+    let r = run(opts)?;
+    let s = &r.summary;
+    println!(
+        "{} games ({} cycles) in {:.1} s, {:.0} cycles/s: blue {} {} : {} {} yellow -> {}",
+        s.games,
+        s.cycles,
+        s.wall_seconds,
+        s.cycles_per_second,
+        s.blue.kind,
+        s.blue.stats.goals,
+        s.yellow.stats.goals,
+        s.yellow.kind,
+        opts.out.display()
+    );
+    Ok(())
+}
+
+fn real_main() -> Result<()> {
+    let cli = Cli::parse();
+    let Some(command) = cli.command else {
+        return run_app(cli.app);
+    };
+    match command {
+        Command::Train(a) => print_run(&match_options(a, true)?)?,
+        Command::Eval(a) => print_run(&match_options(a, false)?)?,
+        Command::Experiment(a) => a.run()?,
+        Command::Merge(a) => a.run()?,
+        Command::Report(a) => a.run()?,
+        Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
+        Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
+        Command::Bench {
+            sizes,
+            games,
+            cycles,
+            repeats,
+        } => {
+            println!("team size | sim cycles/s | rapier-only cycles/s | floor / sim");
+            for n in sizes {
+                anyhow::ensure!(
+                    (1..=11).contains(&n),
+                    "--sizes: team size {n} is not in 1..=11"
+                );
+                let row = bench(n, games.max(1), cycles.max(1), repeats);
+                println!(
+                    "{:>9} | {:>12.0} | {:>20.0} | {:>5.2}x",
+                    n,
+                    row.sim_cycles_per_second,
+                    row.floor_cycles_per_second,
+                    row.ratio()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+pub fn main() -> ExitCode {
+    match real_main() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Builds the browser app into web/dist: index.html, the JS glue (aspl_soccer.js) and the
+# module (aspl_soccer_bg.wasm). On a fresh machine it first installs what it needs: the
+# wasm32-unknown-unknown target (rustup) and wasm-bindgen-cli at the exact version of the
+# wasm-bindgen crate in Cargo.lock (cargo install).
+#
+#   web/build.sh          build (the cargo profile `web`: small, fat LTO)
+#   web/build.sh --opt    also shrink the module with wasm-opt -Os (npm's binaryen; minutes
+#                         here, so its output is cached by the input's hash)
+#
+# Then serve it: python3 -m http.server -d web/dist 8000  (and open http://127.0.0.1:8000)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+opt=0
+for a in "$@"; do
+  case "$a" in
+    --opt) opt=1 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "web/build.sh: unknown option $a (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+target=wasm32-unknown-unknown
+if command -v rustup >/dev/null; then
+  if ! rustup target list --installed | grep -qx "$target"; then
+    echo "== rustup target add $target"
+    rustup target add "$target"
+  fi
+fi
+
+# The CLI must match the crate exactly, or the glue and the module disagree.
+version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
+if [ -z "$version" ]; then
+  echo "web/build.sh: no wasm-bindgen in Cargo.lock" >&2
+  exit 1
+fi
+if ! wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $version"; then
+  echo "== cargo install wasm-bindgen-cli $version"
+  # --locked fails (its lock names a crate version the registry lacks); without default
+  # features it needs no TLS and no C compiler.
+  cargo install wasm-bindgen-cli --version "=$version" --no-default-features
+fi
+
+echo "== cargo build --profile web --target $target --features web"
+cargo build --locked --profile web --target "$target" --features web --bin aspl-soccer
+out_dir="${CARGO_TARGET_DIR:-target}/$target/web"
+
+dist=web/dist
+mkdir -p "$dist"
+stage=$(mktemp -d "$dist/.stage.XXXXXX")
+trap 'rm -rf "$stage"' EXIT
+echo "== wasm-bindgen --target web"
+wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section \
+  --out-name aspl_soccer --out-dir "$stage" \
+  "$out_dir/aspl-soccer.wasm"
+
+if [ "$opt" = 1 ]; then
+  hash=$(sha256sum "$stage/aspl_soccer_bg.wasm" | cut -c1-32)
+  cache="${XDG_CACHE_HOME:-$HOME/.cache}/aspl-soccer/wasm-opt"
+  if [ -s "$cache/$hash.wasm" ]; then
+    echo "== wasm-opt -Os (cached: $cache/$hash.wasm)"
+  else
+    echo "== wasm-opt -Os (npm binaryen; a few minutes)"
+    mkdir -p "$cache"
+    npx --yes -p binaryen@132 wasm-opt -Os --strip-debug \
+      --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
+      --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+      -o "$cache/$hash.tmp.wasm" "$stage/aspl_soccer_bg.wasm"
+    mv "$cache/$hash.tmp.wasm" "$cache/$hash.wasm"
+  fi
+  cp "$cache/$hash.wasm" "$stage/aspl_soccer_bg.wasm"
+fi
+
+cp web/index.html "$stage/index.html"
+# Replace the site one entry at a time (each a rename): the module and the glue (and any
+# JS snippets of the bindings) first, the page that loads them last.
+for f in "$stage"/*; do
+  name=$(basename "$f")
+  [ "$name" = index.html ] && continue
+  rm -rf "${dist:?}/$name.old"
+  [ -e "$dist/$name" ] && mv "$dist/$name" "$dist/$name.old"
+  mv "$f" "$dist/$name"
+  rm -rf "${dist:?}/$name.old"
+done
+mv -f "$stage/index.html" "$dist/index.html"
+
+raw=$(stat -c %s "$dist/aspl_soccer_bg.wasm")
+gz=$(gzip -9 -c "$dist/aspl_soccer_bg.wasm" | wc -c)
+echo "== web/dist is ready: aspl_soccer_bg.wasm $((raw / 1000)) kB raw, $((gz / 1000)) kB gzip"
+echo "   serve it: python3 -m http.server -d web/dist 8000"

@@ -1,0 +1,233 @@
+// The browser app, end to end: serves web/dist on 127.0.0.1, opens it in Debian's headless
+// Chromium (WebGL2 through SwiftShader) driven by playwright-core, and checks that it
+//   - draws its first frame and simulates at least --cycles decision cycles at "max" (the
+//     app's progress marker: data-aspl-* on <body>, see src/app/web.rs),
+//   - shows the pitch, both teams, the ball and the egui panel (screenshot pixels),
+//   - downloads the config and a policy, loads a config and a policy back (the exported
+//     functions and the real file picker), and names a broken file and an unknown kind,
+//   - never logs a console error, a Rust panic or an uncaught exception.
+// It prints the measured figures (first frame, cycles/s, frames/s, module size) as JSON.
+//
+//   node web/e2e/browser-test.mjs [--dist web/dist] [--cycles 1500] [--measure 10]
+//       [--screenshot out.png] [--report out.json] [--chromium /usr/bin/chromium]
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const opts = {
+  dist: 'web/dist', cycles: 1500, measure: 10, screenshot: '', report: '',
+  chromium: '/usr/bin/chromium', size: 5,
+};
+for (let i = 2; i < process.argv.length; i += 2) {
+  const key = process.argv[i].replace(/^--/, '');
+  if (!(key in opts) || process.argv[i + 1] === undefined) {
+    console.error(`browser-test: unknown or incomplete option ${process.argv[i]}`);
+    process.exit(2);
+  }
+  opts[key] = typeof opts[key] === 'number' ? Number(process.argv[i + 1]) : process.argv[i + 1];
+}
+
+// The app's colours (src/app/view.rs) as 8-bit sRGB, and egui's panel fill.
+const PITCH_GREEN = [33, 115, 51];
+const BLUE = [38, 89, 242];
+const YELLOW = [250, 217, 26];
+const BALL_ORANGE = [255, 115, 0];
+const PANEL = [27, 27, 27];
+
+const problems = [];
+const log = (...a) => console.log('browser-test:', ...a);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const controlFlow = (text) => text.includes('Using exceptions for control flow');
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+    s.on('error', reject);
+  });
+}
+
+async function serve(dir) {
+  for (const f of ['index.html', 'aspl_soccer.js', 'aspl_soccer_bg.wasm']) {
+    if (!fs.existsSync(path.join(dir, f))) throw new Error(`${dir}/${f} is missing: run web/build.sh`);
+  }
+  const port = await freePort();
+  const server = spawn('python3', ['-m', 'http.server', '--bind', '127.0.0.1', '-d', dir, String(port)],
+    { stdio: ['ignore', 'ignore', 'pipe'] });
+  let stderr = '';
+  server.stderr.on('data', (d) => { stderr += d; });
+  const url = `http://127.0.0.1:${port}/`;
+  for (let i = 0; i < 100; i++) {
+    try { if ((await fetch(url)).ok) return { server, url }; } catch { /* not up yet */ }
+    await sleep(100);
+  }
+  server.kill();
+  throw new Error(`the HTTP server did not start: ${stderr}`);
+}
+
+function count(png, rgb, tol, x0 = 0) {
+  let n = 0;
+  for (let y = 0; y < png.height; y++) {
+    for (let x = x0; x < png.width; x++) {
+      const i = (y * png.width + x) * 4;
+      if (Math.abs(png.data[i] - rgb[0]) <= tol && Math.abs(png.data[i + 1] - rgb[1]) <= tol
+        && Math.abs(png.data[i + 2] - rgb[2]) <= tol) n++;
+    }
+  }
+  return n;
+}
+
+function check(ok, what) {
+  if (!ok) problems.push(what);
+  log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+}
+
+async function main() {
+  const { server, url } = await serve(opts.dist);
+  const work = fs.mkdtempSync(path.join(os.tmpdir(), 'aspl-e2e-'));
+  const browser = await chromium.launch({
+    executablePath: opts.chromium,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--disable-quic'],
+  }); // playwright starts it with a fresh, empty user-data-dir of its own
+  const figures = {};
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (m) => {
+      const text = m.text();
+      if (m.type() === 'error' && !controlFlow(text)) errors.push(`console.error: ${text}`);
+      if (text.includes('panicked at')) errors.push(`panic: ${text}`);
+      if (text.startsWith('aspl-soccer') || /aspl-soccer: /.test(text)) log(`page: ${text.slice(0, 200)}`);
+    });
+    page.on('pageerror', (e) => { if (!controlFlow(String(e))) errors.push(`uncaught: ${e}`); });
+    page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()}: ${r.url()}`); });
+    page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+
+    const body = (name) => page.evaluate((n) => document.body.getAttribute(n), name);
+    const waitFor = async (what, fn, timeoutMs) => {
+      const end = Date.now() + timeoutMs;
+      while (Date.now() < end) {
+        const pageError = await body('data-aspl-error');
+        if (pageError) throw new Error(`the page shows an error: ${pageError}`);
+        if (errors.length) throw new Error(`while waiting for ${what}: ${errors.join('\n')}`);
+        if (await fn()) return;
+        await sleep(200);
+      }
+      const message = await body('data-aspl-message');
+      throw new Error(`timed out after ${timeoutMs / 1000} s waiting for ${what} (the panel's message: "${message}")`);
+    };
+
+    const started = Date.now();
+    await page.goto(`${url}?speed=max&team-size=${opts.size}`);
+    await waitFor('the first frame', async () => (await body('data-aspl-frames')) !== null, 90_000);
+    figures.first_frame_ms = Number(await body('data-aspl-first-frame-ms'));
+    figures.first_frame_wall_ms = Date.now() - started;
+    log(`first frame ${figures.first_frame_ms} ms after navigation (${figures.first_frame_wall_ms} ms by the test's clock)`);
+
+    await waitFor(`${opts.cycles} cycles`, async () => Number(await body('data-aspl-cycles')) >= opts.cycles, 300_000);
+    check(await body('data-aspl-team-size') === String(opts.size), `team size ${opts.size} from the URL`);
+
+    // Live training speed at "max": cycles and frames over --measure seconds.
+    const sample = () => page.evaluate(() => ({
+      t: performance.now(),
+      cycles: Number(document.body.getAttribute('data-aspl-cycles')),
+      frames: Number(document.body.getAttribute('data-aspl-frames')),
+    }));
+    const a = await sample();
+    await sleep(opts.measure * 1000);
+    const b = await sample();
+    const secs = (b.t - a.t) / 1000;
+    figures.cycles_per_second = Math.round((b.cycles - a.cycles) / secs);
+    figures.frames_per_second = Number(((b.frames - a.frames) / secs).toFixed(1));
+    log(`${figures.cycles_per_second} cycles/s, ${figures.frames_per_second} frames/s at ${opts.size} v ${opts.size}, speed max`);
+    check(figures.cycles_per_second > 0, 'the match advances');
+
+    const shot = await page.screenshot();
+    if (opts.screenshot) fs.writeFileSync(opts.screenshot, shot);
+    const png = PNG.sync.read(shot);
+    const total = png.width * png.height;
+    const green = count(png, PITCH_GREEN, 12);
+    const blue = count(png, BLUE, 20);
+    const yellow = count(png, YELLOW, 20);
+    const ball = count(png, BALL_ORANGE, 20);
+    const stripX = png.width - 250;
+    const panel = count(png, PANEL, 6, stripX);
+    log(`pixels: green ${green}, blue ${blue}, yellow ${yellow}, ball ${ball}, panel ${panel} of ${total}`);
+    check(green * 3 > total, `pitch green covers a third of the page (${green} of ${total})`);
+    check(blue > 100, `blue robots drawn (${blue} pixels)`);
+    check(yellow > 100, `yellow robots drawn (${yellow} pixels)`);
+    check(ball > 10, `ball drawn (${ball} pixels)`);
+    check(panel * 3 > 250 * png.height, `egui panel fills the right strip (${panel} pixels)`);
+
+    // Files: download the config, load a 3 v 3 version of it.
+    const download = async (kind) => {
+      const event = page.waitForEvent('download');
+      await page.evaluate((k) => window.aspl.save(k), kind);
+      const d = await event;
+      const file = path.join(work, d.suggestedFilename());
+      await d.saveAs(file);
+      return { name: d.suggestedFilename(), file, text: fs.readFileSync(file, 'utf8') };
+    };
+    const config = await download('config');
+    check(config.name === 'aspl-soccer.ron' && config.text.includes('potentials'),
+      `config downloads as RON (${config.name}, ${config.text.length} bytes)`);
+    const three = config.text.replace(/size: \d+/g, 'size: 3');
+    await page.evaluate((t) => window.aspl.load('config', 'three.ron', Array.from(new TextEncoder().encode(t))), three);
+    await waitFor('the 3 v 3 config', async () => (await body('data-aspl-team-size')) === '3', 20_000);
+    check(true, 'a loaded config rebuilds the match (3 v 3)');
+
+    // A policy: download blue's, open it again through the real file picker.
+    const policy = await download('blue');
+    check(policy.name === 'blue.policy.json' && JSON.parse(policy.text).kind !== undefined,
+      `blue's policy downloads as JSON (${policy.text.length} bytes)`);
+    const pick = async (kind, files) => {
+      const chooser = page.waitForEvent('filechooser', { timeout: 20_000 });
+      await page.evaluate((k) => window.aspl.open(k), kind);
+      await (await chooser).setFiles(files);
+    };
+    await pick('blue', policy.file);
+    await waitFor('the picked policy to load', async () =>
+      ((await body('data-aspl-message')) || '').startsWith('loaded blue.policy.json into blue'), 20_000);
+    check(true, `the file picker loads a policy: "${await body('data-aspl-message')}"`);
+
+    await pick('yellow', { name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"kind": "q", "tab') });
+    await waitFor('the broken file to be named', async () =>
+      ((await body('data-aspl-message')) || '').includes('broken.json'), 20_000);
+    check(true, `a broken policy is refused by name: "${await body('data-aspl-message')}"`);
+
+    const refused = await page.evaluate(() => { try { window.aspl.save('red'); return ''; } catch (e) { return String(e.message); } });
+    check(refused.includes('unknown file kind `red`'), `an unknown kind throws: "${refused}"`);
+
+    await sleep(1000);
+    check(errors.length === 0, `no console errors, panics or uncaught exceptions${errors.length ? ':\n  ' + errors.join('\n  ') : ''}`);
+    check(!(await body('data-aspl-error')), 'the page shows no error');
+  } catch (e) {
+    problems.push(String(e.stack || e));
+    log(`FAIL ${e.message || e}`);
+  } finally {
+    await browser.close();
+    server.kill();
+    fs.rmSync(work, { recursive: true, force: true });
+  }
+  const wasm = fs.readFileSync(path.join(opts.dist, 'aspl_soccer_bg.wasm'));
+  figures.wasm_bytes = wasm.length;
+  figures.wasm_gzip_bytes = zlib.gzipSync(wasm, { level: 9 }).length;
+  console.log(JSON.stringify(figures));
+  if (opts.report) fs.writeFileSync(opts.report, JSON.stringify(figures, null, 2) + '\n');
+  if (problems.length) {
+    console.error(`browser-test: ${problems.length} problem(s):\n- ${problems.join('\n- ')}`);
+    process.exit(1);
+  }
+  log('passed');
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
