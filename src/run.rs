@@ -173,10 +173,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
     };
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
     let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let mut f = fs::File::create(&tmp).map_err(|e| io("cannot create", e))?;
-    f.write_all(bytes).map_err(|e| io("cannot write", e))?;
-    f.sync_all().map_err(|e| io("cannot sync", e))?;
-    drop(f);
+    {
+        // Closed at the end of the block, before the rename.
+        let mut f = fs::File::create(&tmp).map_err(|e| io("cannot create", e))?;
+        f.write_all(bytes).map_err(|e| io("cannot write", e))?;
+        f.sync_all().map_err(|e| io("cannot sync", e))?;
+    }
     fs::rename(&tmp, path).map_err(|e| io("cannot rename into", e))
 }
 

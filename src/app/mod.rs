@@ -43,6 +43,40 @@ pub struct AppOptions {
     pub size: Option<(u32, u32)>,
 }
 
+impl AppOptions {
+    /// The browser app's options from its URL's query string, such as
+    /// `?team-size=3&speed=max&overlays=all`, and what was wrong with it (those parameters
+    /// keep their defaults).
+    pub fn from_query(search: &str) -> (AppOptions, Vec<String>) {
+        let mut options = AppOptions::default();
+        let mut problems = Vec::new();
+        for pair in search.trim_start_matches('?').split('&') {
+            if pair.is_empty() {
+                continue;
+            }
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            match key {
+                "team-size" => match value.parse::<usize>() {
+                    Ok(n) if (1..=11).contains(&n) => options.team_size = Some(n),
+                    _ => problems.push(format!("team-size={value}: not a team size from 1 to 11")),
+                },
+                "speed" => match value {
+                    "1x" => options.speed = Some(Speed::X1),
+                    "4x" => options.speed = Some(Speed::X4),
+                    "16x" => options.speed = Some(Speed::X16),
+                    "max" => options.speed = Some(Speed::Max),
+                    _ => problems.push(format!("speed={value}: use 1x, 4x, 16x or max")),
+                },
+                "overlays" if value == "all" => options.all_overlays = true,
+                _ => problems.push(format!(
+                    "`{pair}` in the URL is not understood (team-size, speed, overlays=all)"
+                )),
+            }
+        }
+        (options, problems)
+    }
+}
+
 /// The app's frame, in order.
 #[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum AppSystems {
@@ -138,6 +172,8 @@ pub struct FrameStats {
     pub overhead: f32,
     /// Time the simulation took last frame (s).
     pub last_sim: f32,
+    /// Time the simulation took in all frames so far (s).
+    pub sim_total: f64,
     /// Decision cycles per second over the last second, for the panel.
     pub cycles_per_second: f32,
     window: (f64, u64),
@@ -280,6 +316,7 @@ fn simulate(
     let started = bevy::platform::time::Instant::now();
     let steps = front.advance(time.delta(), Duration::from_secs_f32(budget));
     stats.last_sim = started.elapsed().as_secs_f32();
+    stats.sim_total += f64::from(stats.last_sim);
     stats.last_steps = steps;
     let per_cycle = u64::from(front.config().steps_per_cycle);
     stats.window.0 += f64::from(frame);
@@ -410,4 +447,26 @@ pub(crate) fn robot_at(robots: &[RobotView], at: Vec2) -> Option<RobotId> {
         .filter(|&(_, d)| d < 0.07)
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(id, _)| id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_url_query_gives_the_options_and_names_what_is_wrong() {
+        let (o, problems) = AppOptions::from_query("?team-size=11&speed=max&overlays=all");
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(o.team_size, Some(11));
+        assert_eq!(o.speed, Some(Speed::Max));
+        assert!(o.all_overlays);
+        let (o, problems) = AppOptions::from_query("");
+        assert!(problems.is_empty() && o.team_size.is_none() && o.speed.is_none());
+        let (o, problems) = AppOptions::from_query("?team-size=40&speed=fast&colour=red");
+        assert_eq!((o.team_size, o.speed), (None, None));
+        assert_eq!(problems.len(), 3, "{problems:?}");
+        assert!(problems[0].contains("team-size=40"), "{problems:?}");
+        assert!(problems[1].contains("speed=fast"), "{problems:?}");
+        assert!(problems[2].contains("colour=red"), "{problems:?}");
+    }
 }

@@ -2,11 +2,13 @@
 //! marker the page and the browser test read, downloads and the file picker.
 //!
 //! - The URL takes the desktop flags: `?team-size=11&speed=max&overlays=all`.
-//! - Every frame the app writes `data-aspl-frames`, `data-aspl-cycles` (decision cycles
-//!   simulated since the page loaded), `data-aspl-cps` (cycles per second over the last
-//!   second), `data-aspl-team-size` and `data-aspl-message` (the panel's last message) on
-//!   `<body>`; the first frame also logs `aspl-soccer: first frame after N ms` to the console.
-//! - Files: "Save" downloads the config (`aspl-soccer.ron`) or a policy
+//! - Every frame the app writes these attributes on `<body>`: `data-aspl-frames`,
+//!   `data-aspl-cycles` (decision cycles simulated since the page loaded), `data-aspl-cps`
+//!   (cycles per second over the last second), `data-aspl-sim-ms` (wall time spent
+//!   simulating, in all), `data-aspl-team-size` and `data-aspl-message` (the panel's last
+//!   message). The first frame also logs `aspl-soccer: first frame after N ms` to the
+//!   console and sets `data-aspl-first-frame-ms`.
+//! - Files: "Download" offers the config (`aspl-soccer.ron`) or a policy
 //!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker
 //!   (gzipped files are unpacked). The page's script reaches the same requests through the
 //!   functions the module exports (`save`, `open`, `load`; see `src/main.rs`).
@@ -18,7 +20,7 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
 use super::{AppOptions, AppSystems, FrameStats};
-use crate::front::{Front, Speed, UiAction};
+use crate::front::{Front, UiAction};
 use crate::logic::pitch::Team;
 
 /// A file the browser app can save or open.
@@ -102,37 +104,7 @@ fn options_from_url() -> (AppOptions, Vec<String>) {
     let search = window()
         .and_then(|w| w.location().search().ok())
         .unwrap_or_default();
-    parse_query(&search)
-}
-
-/// [`options_from_url`] on a query string such as `?team-size=3&speed=max`.
-pub fn parse_query(search: &str) -> (AppOptions, Vec<String>) {
-    let mut options = AppOptions::default();
-    let mut problems = Vec::new();
-    for pair in search.trim_start_matches('?').split('&') {
-        if pair.is_empty() {
-            continue;
-        }
-        let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
-        match key {
-            "team-size" => match value.parse::<usize>() {
-                Ok(n) if (1..=11).contains(&n) => options.team_size = Some(n),
-                _ => problems.push(format!("team-size={value}: not a team size from 1 to 11")),
-            },
-            "speed" => match value {
-                "1x" => options.speed = Some(Speed::X1),
-                "4x" => options.speed = Some(Speed::X4),
-                "16x" => options.speed = Some(Speed::X16),
-                "max" => options.speed = Some(Speed::Max),
-                _ => problems.push(format!("speed={value}: use 1x, 4x, 16x or max")),
-            },
-            "overlays" if value == "all" => options.all_overlays = true,
-            _ => problems.push(format!(
-                "`{pair}` in the URL is not understood (team-size, speed, overlays=all)"
-            )),
-        }
-    }
-    (options, problems)
+    AppOptions::from_query(&search)
 }
 
 pub(super) fn plugin(app: &mut App) {
@@ -267,6 +239,10 @@ fn mark_progress(front: NonSend<Front>, stats: Res<FrameStats>, mut first: Local
     set("data-aspl-frames", stats.frames.to_string());
     set("data-aspl-cycles", cycles.to_string());
     set("data-aspl-cps", format!("{:.0}", stats.cycles_per_second));
+    set(
+        "data-aspl-sim-ms",
+        format!("{:.1}", stats.sim_total * 1000.0),
+    );
     set("data-aspl-team-size", config.blue.size.to_string());
     set(
         "data-aspl-message",

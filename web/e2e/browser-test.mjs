@@ -5,6 +5,7 @@
 //   - shows the pitch, both teams, the ball and the egui panel (screenshot pixels),
 //   - downloads the config and a policy, loads a config and a policy back (the exported
 //     functions and the real file picker), and names a broken file and an unknown kind,
+//   - shows its own message, not a blank page, without WebGL2 or without the module,
 //   - never logs a console error, a Rust panic or an uncaught exception.
 // It prints the measured figures (first frame, cycles/s, frames/s, module size) as JSON.
 //
@@ -141,6 +142,7 @@ async function main() {
       t: performance.now(),
       cycles: Number(document.body.getAttribute('data-aspl-cycles')),
       frames: Number(document.body.getAttribute('data-aspl-frames')),
+      sim: Number(document.body.getAttribute('data-aspl-sim-ms')),
     }));
     const a = await sample();
     await sleep(opts.measure * 1000);
@@ -148,7 +150,11 @@ async function main() {
     const secs = (b.t - a.t) / 1000;
     figures.cycles_per_second = Math.round((b.cycles - a.cycles) / secs);
     figures.frames_per_second = Number(((b.frames - a.frames) / secs).toFixed(1));
-    log(`${figures.cycles_per_second} cycles/s, ${figures.frames_per_second} frames/s at ${opts.size} v ${opts.size}, speed max`);
+    // The simulation's own speed: cycles per second of the time spent simulating.
+    figures.sim_cycles_per_second = Math.round((b.cycles - a.cycles) / ((b.sim - a.sim) / 1000));
+    figures.sim_share = Number(((b.sim - a.sim) / (b.t - a.t)).toFixed(2));
+    log(`${figures.cycles_per_second} cycles/s, ${figures.frames_per_second} frames/s at ${opts.size} v ${opts.size}, speed max; `
+      + `the simulation took ${100 * figures.sim_share} % of the time, at ${figures.sim_cycles_per_second} cycles/s of its own`);
     check(figures.cycles_per_second > 0, 'the match advances');
 
     const shot = await page.screenshot();
@@ -206,6 +212,28 @@ async function main() {
 
     const refused = await page.evaluate(() => { try { window.aspl.save('red'); return ''; } catch (e) { return String(e.message); } });
     check(refused.includes('unknown file kind `red`'), `an unknown kind throws: "${refused}"`);
+
+    // The page's own messages instead of a blank page: no WebGL2, and a module that
+    // cannot be fetched (fresh pages of their own; their console errors are expected).
+    const failing = async (what, setup, expected) => {
+      const p = await context.newPage();
+      await setup(p);
+      await p.goto(url);
+      await p.waitForFunction(() => document.body.hasAttribute('data-aspl-error'), null, { timeout: 30_000 });
+      const text = await p.evaluate(() => document.body.getAttribute('data-aspl-error'));
+      const shown = await p.evaluate(() => getComputedStyle(document.getElementById('overlay')).display !== 'none'
+        && document.getElementById('status').textContent);
+      check(text.includes(expected) && shown === text, `${what}: the page says "${text.split('\n')[0]}"`);
+      await p.close();
+    };
+    await failing('without WebGL2', (p) => p.addInitScript(() => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+        return kind === 'webgl2' ? null : getContext.call(this, kind, ...rest);
+      };
+    }), 'cannot draw with WebGL2');
+    await failing('without the module', (p) => p.route('**/aspl_soccer_bg.wasm',
+      (r) => r.fulfill({ status: 404, body: 'gone' })), 'HTTP 404');
 
     await sleep(1000);
     check(errors.length === 0, `no console errors, panics or uncaught exceptions${errors.length ? ':\n  ' + errors.join('\n  ') : ''}`);
