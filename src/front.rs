@@ -307,9 +307,9 @@ impl Front {
     /// game varied while it stays close to the trained policy.
     pub fn with_embedded_policies() -> Front {
         let config = SimConfig::default();
-        let policies = Team::BOTH.map(|t| {
+        let loaded = Team::BOTH.map(|t| {
             let team = config.team(t);
-            let text = embedded_policy_text(t).ok()?;
+            let text = embedded_policy_text(t).map_err(|e| e.to_string())?;
             TeamPolicy::from_json(
                 &text,
                 team.kind,
@@ -317,9 +317,23 @@ impl Front {
                 &config.state,
                 config.learning.neutral_prior,
             )
-            .ok()
+            .map_err(|e| e.to_string())
         });
-        Front::new(config, policies).expect("the default config is valid")
+        // A build whose embedded files no longer fit the code starts untrained, and says so.
+        let failed: Vec<String> = Team::BOTH
+            .iter()
+            .zip(&loaded)
+            .filter_map(|(t, r)| r.as_ref().err().map(|e| format!("{}: {e}", t.name())))
+            .collect();
+        let mut front =
+            Front::new(config, loaded.map(Result::ok)).expect("the default config is valid");
+        if !failed.is_empty() {
+            front.fail(format!(
+                "the embedded trained policies did not load, starting untrained ({})",
+                failed.join("; ")
+            ));
+        }
+        front
     }
 
     /// A match of `config`, starting from `policies` where given (fresh tables otherwise).
@@ -400,7 +414,9 @@ impl Front {
     pub fn apply(&mut self, action: UiAction) {
         match action {
             UiAction::NewGame => self.sim.world_mut().resource_mut::<SimControl>().new_game = true,
-            UiAction::Rebuild => self.rebuild(),
+            UiAction::Rebuild => {
+                self.rebuild();
+            }
             UiAction::SetTeamSize(n) => {
                 self.draft.blue.size = n;
                 self.draft.yellow.size = n;
@@ -755,13 +771,15 @@ impl Front {
     fn load_config_text(&mut self, text: &str, what: &str) {
         match SimConfig::from_ron(text) {
             Ok(c) => {
-                self.draft = c;
-                self.rebuild();
-                if !self.message.as_ref().is_some_and(|m| m.error) {
+                let before = std::mem::replace(&mut self.draft, c);
+                if self.rebuild() {
                     self.message = Some(Message {
                         text: format!("loaded {what}"),
                         error: false,
                     });
+                } else {
+                    // The panel keeps what it showed before; the message says why not.
+                    self.draft = before;
                 }
             }
             Err(e) => self.fail(format!("{what}: {e}")),
@@ -793,11 +811,13 @@ impl Front {
     }
 
     /// Builds a new match from the draft, keeping each team's policy where it still fits
-    /// and each team's learning switch.
-    fn rebuild(&mut self) {
+    /// and each team's learning switch. Returns whether the new match stands; on success an
+    /// earlier error no longer applies and is cleared.
+    fn rebuild(&mut self) -> bool {
         let config = self.draft.clone();
         if let Err(e) = config.validate() {
-            return self.fail(format!("not applied: {e}"));
+            self.fail(format!("not applied: {e}"));
+            return false;
         }
         let old = self.policies().clone();
         let keep = Team::BOTH.map(|t| {
@@ -823,8 +843,15 @@ impl Front {
                 if self.selected.is_none_or(|id| id.number > size(id.team)) {
                     self.selected = self.first_robot(Team::Blue);
                 }
+                if self.message.as_ref().is_some_and(|m| m.error) {
+                    self.message = None;
+                }
+                true
             }
-            Err(e) => self.fail(format!("not applied: {e}")),
+            Err(e) => {
+                self.fail(format!("not applied: {e}"));
+                false
+            }
         }
     }
 

@@ -151,8 +151,17 @@ fn a_saved_config_loads_back() {
     f.sync_live();
     f.apply(UiAction::SaveConfig(path.clone()));
     let mut g = Front::new(SimConfig::default(), [None, None]).unwrap();
+    // An earlier failure does not outlive a good load.
+    g.apply(UiAction::LoadConfigBytes(
+        "bad.ron".into(),
+        b"(seed: -1)".to_vec(),
+    ));
+    assert!(error_text(&g).contains("bad.ron"), "{:?}", g.message);
     g.apply(UiAction::LoadConfig(path));
     assert_eq!(g.config(), f.config());
+    let m = g.message.as_ref().expect("a message");
+    assert!(!m.error && m.text.starts_with("loaded"), "{m:?}");
+    assert_eq!(&g.draft, g.config());
 }
 
 #[test]

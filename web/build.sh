@@ -16,7 +16,7 @@ opt=0
 for a in "$@"; do
   case "$a" in
     --opt) opt=1 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "web/build.sh: unknown option $a (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -27,6 +27,8 @@ if command -v rustup >/dev/null; then
     echo "== rustup target add $target"
     rustup target add "$target"
   fi
+else
+  echo "== no rustup: the toolchain must already have the $target target"
 fi
 
 # The CLI must match the crate exactly, or the glue and the module disagree.
@@ -35,11 +37,18 @@ if [ -z "$version" ]; then
   echo "web/build.sh: no wasm-bindgen in Cargo.lock" >&2
   exit 1
 fi
+# cargo install puts it here, which need not be on PATH.
+export PATH="$PATH:${CARGO_HOME:-$HOME/.cargo}/bin"
 if ! wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $version"; then
   echo "== cargo install wasm-bindgen-cli $version"
   # --locked fails (its lock names a crate version the registry lacks); without default
   # features it needs no TLS and no C compiler.
   cargo install wasm-bindgen-cli --version "=$version" --no-default-features
+  if ! wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $version"; then
+    echo "web/build.sh: installed wasm-bindgen-cli $version, but \`wasm-bindgen --version\` says:" \
+      "$(wasm-bindgen --version 2>&1 || true)" >&2
+    exit 1
+  fi
 fi
 
 echo "== cargo build --profile web --target $target --features web"
@@ -56,16 +65,19 @@ wasm-bindgen --target web --no-typescript --remove-name-section --remove-produce
   "$out_dir/aspl-soccer.wasm"
 
 if [ "$opt" = 1 ]; then
-  hash=$(sha256sum "$stage/aspl_soccer_bg.wasm" | cut -c1-32)
+  binaryen=binaryen@132
+  opt_flags=(-Os --strip-debug --enable-bulk-memory --enable-nontrapping-float-to-int
+    --enable-reference-types --enable-sign-ext --enable-mutable-globals --enable-multivalue)
+  # The cache key: the input, the tool's version and its flags.
+  hash=$( (sha256sum < "$stage/aspl_soccer_bg.wasm"; echo "$binaryen ${opt_flags[*]}") \
+    | sha256sum | cut -c1-32)
   cache="${XDG_CACHE_HOME:-$HOME/.cache}/aspl-soccer/wasm-opt"
   if [ -s "$cache/$hash.wasm" ]; then
     echo "== wasm-opt -Os (cached: $cache/$hash.wasm)"
   else
     echo "== wasm-opt -Os (npm binaryen; a few minutes)"
     mkdir -p "$cache"
-    npx --yes -p binaryen@132 wasm-opt -Os --strip-debug \
-      --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
-      --enable-sign-ext --enable-mutable-globals --enable-multivalue \
+    npx --yes -p "$binaryen" wasm-opt "${opt_flags[@]}" \
       -o "$cache/$hash.tmp.wasm" "$stage/aspl_soccer_bg.wasm"
     mv "$cache/$hash.tmp.wasm" "$cache/$hash.wasm"
   fi
@@ -74,14 +86,19 @@ fi
 
 cp web/index.html "$stage/index.html"
 # Replace the site one entry at a time (each a rename): the module and the glue (and any
-# JS snippets of the bindings) first, the page that loads them last.
+# JS snippets of the bindings) first, the page that loads them last. A file is replaced by
+# one rename; a folder (the bindings' snippets) is moved aside first.
 for f in "$stage"/*; do
   name=$(basename "$f")
   [ "$name" = index.html ] && continue
-  rm -rf "${dist:?}/$name.old"
-  [ -e "$dist/$name" ] && mv "$dist/$name" "$dist/$name.old"
-  mv "$f" "$dist/$name"
-  rm -rf "${dist:?}/$name.old"
+  if [ -d "$f" ]; then
+    rm -rf "${dist:?}/$name.old"
+    if [ -e "$dist/$name" ]; then mv "$dist/$name" "$dist/$name.old"; fi
+    mv "$f" "$dist/$name"
+    rm -rf "${dist:?}/$name.old"
+  else
+    mv -f "$f" "$dist/$name"
+  fi
 done
 mv -f "$stage/index.html" "$dist/index.html"
 

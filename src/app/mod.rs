@@ -300,7 +300,9 @@ fn simulate(
 ) {
     front.sync_live();
     let frame = time.delta_secs();
-    let overhead = (frame - stats.last_sim).max(0.0);
+    // One long frame (the first, or one after a hidden tab) must not hold the budget at its
+    // cap for the next second or so.
+    let overhead = (frame - stats.last_sim).clamp(0.0, 0.25);
     stats.overhead = if stats.overhead == 0.0 {
         overhead
     } else {

@@ -1,12 +1,13 @@
 //! The page's side of the browser app (wasm32 only): the options in the URL, the progress
 //! marker the page and the browser test read, downloads and the file picker.
 //!
-//! - The URL takes the desktop flags: `?team-size=11&speed=max&overlays=all`.
+//! - The URL takes the desktop's main options: `?team-size=11&speed=max&overlays=all`.
 //! - Every frame the app writes these attributes on `<body>`: `data-aspl-frames`,
-//!   `data-aspl-cycles` (decision cycles simulated since the page loaded), `data-aspl-cps`
-//!   (cycles per second over the last second), `data-aspl-sim-ms` (wall time spent
-//!   simulating, in all), `data-aspl-team-size` and `data-aspl-message` (the panel's last
-//!   message). The first frame also logs `aspl-soccer: first frame after N ms` to the
+//!   `data-aspl-cycles` (decision cycles simulated by the current match: a rebuild from the
+//!   panel or a loaded config starts it again at 0), `data-aspl-cps` (cycles per second over
+//!   the last second), `data-aspl-sim-ms` (wall time spent simulating since the page
+//!   loaded), `data-aspl-team-size` (blue's size; the panel sets both) and
+//!   `data-aspl-message` (the panel's last message). The first frame also logs `aspl-soccer: first frame after N ms` to the
 //!   console and sets `data-aspl-first-frame-ms`.
 //! - Files: "Download" offers the config (`aspl-soccer.ron`) or a policy
 //!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker

@@ -11,9 +11,8 @@
 //
 //   node web/e2e/browser-test.mjs [--dist web/dist] [--cycles 1500] [--measure 10]
 //       [--screenshot out.png] [--report out.json] [--chromium /usr/bin/chromium]
-import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
+import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -45,30 +44,32 @@ const log = (...a) => console.log('browser-test:', ...a);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const controlFlow = (text) => text.includes('Using exceptions for control flow');
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
-    s.on('error', reject);
-  });
-}
+const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.wasm': 'application/wasm' };
 
+// A static server for the site on 127.0.0.1 (a free port), in this process.
 async function serve(dir) {
   for (const f of ['index.html', 'aspl_soccer.js', 'aspl_soccer_bg.wasm']) {
     if (!fs.existsSync(path.join(dir, f))) throw new Error(`${dir}/${f} is missing: run web/build.sh`);
   }
-  const port = await freePort();
-  const server = spawn('python3', ['-m', 'http.server', '--bind', '127.0.0.1', '-d', dir, String(port)],
-    { stdio: ['ignore', 'ignore', 'pipe'] });
-  let stderr = '';
-  server.stderr.on('data', (d) => { stderr += d; });
-  const url = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
-    try { if ((await fetch(url)).ok) return { server, url }; } catch { /* not up yet */ }
-    await sleep(100);
-  }
-  server.kill();
-  throw new Error(`the HTTP server did not start: ${stderr}`);
+  const root = path.resolve(dir);
+  const server = http.createServer((req, res) => {
+    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+    const file = path.resolve(root, rel);
+    if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404, { 'content-type': 'text/plain' });
+      res.end('not found');
+      return;
+    }
+    const body = fs.readFileSync(file);
+    res.writeHead(200, {
+      'content-type': TYPES[path.extname(file)] || 'application/octet-stream',
+      'content-length': body.length,
+      'cache-control': 'no-store',
+    });
+    res.end(body);
+  });
+  await new Promise((resolve, reject) => { server.once('error', reject); server.listen(0, '127.0.0.1', resolve); });
+  return { server, url: `http://127.0.0.1:${server.address().port}/` };
 }
 
 function count(png, rgb, tol, x0 = 0) {
@@ -83,6 +84,12 @@ function count(png, rgb, tol, x0 = 0) {
   return n;
 }
 
+function writeAtomic(file, data) {
+  const tmp = `${file}.tmp-${process.pid}`;
+  fs.writeFileSync(tmp, data);
+  fs.renameSync(tmp, file);
+}
+
 function check(ok, what) {
   if (!ok) problems.push(what);
   log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
@@ -91,15 +98,16 @@ function check(ok, what) {
 async function main() {
   const { server, url } = await serve(opts.dist);
   const work = fs.mkdtempSync(path.join(os.tmpdir(), 'aspl-e2e-'));
-  const browser = await chromium.launch({
-    executablePath: opts.chromium,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      '--disable-quic'],
-  }); // playwright starts it with a fresh, empty user-data-dir of its own
   const figures = {};
+  let browser;
   try {
+    browser = await chromium.launch({
+      executablePath: opts.chromium,
+      headless: true,
+      args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--no-first-run',
+        '--disable-background-networking', '--disable-component-update', '--disable-sync',
+        '--disable-quic'],
+    }); // playwright starts it with a fresh, empty user-data-dir of its own
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
     const page = await context.newPage();
     const errors = [];
@@ -158,7 +166,7 @@ async function main() {
     check(figures.cycles_per_second > 0, 'the match advances');
 
     const shot = await page.screenshot();
-    if (opts.screenshot) fs.writeFileSync(opts.screenshot, shot);
+    if (opts.screenshot) writeAtomic(opts.screenshot, shot);
     const png = PNG.sync.read(shot);
     const total = png.width * png.height;
     const green = count(png, PITCH_GREEN, 12);
@@ -242,15 +250,15 @@ async function main() {
     problems.push(String(e.stack || e));
     log(`FAIL ${e.message || e}`);
   } finally {
-    await browser.close();
-    server.kill();
+    if (browser) await browser.close();
+    server.close();
     fs.rmSync(work, { recursive: true, force: true });
   }
   const wasm = fs.readFileSync(path.join(opts.dist, 'aspl_soccer_bg.wasm'));
   figures.wasm_bytes = wasm.length;
   figures.wasm_gzip_bytes = zlib.gzipSync(wasm, { level: 9 }).length;
   console.log(JSON.stringify(figures));
-  if (opts.report) fs.writeFileSync(opts.report, JSON.stringify(figures, null, 2) + '\n');
+  if (opts.report) writeAtomic(opts.report, JSON.stringify(figures, null, 2) + '\n');
   if (problems.length) {
     console.error(`browser-test: ${problems.length} problem(s):\n- ${problems.join('\n- ')}`);
     process.exit(1);
