@@ -64,7 +64,8 @@ async function serve(dir) {
     res.writeHead(200, {
       'content-type': TYPES[path.extname(file)] || 'application/octet-stream',
       'content-length': body.length,
-      'cache-control': 'no-store',
+      // One response per connection, as python3's http.server does.
+      connection: 'close',
     });
     res.end(body);
   });
@@ -100,6 +101,7 @@ async function main() {
   const work = fs.mkdtempSync(path.join(os.tmpdir(), 'aspl-e2e-'));
   const figures = {};
   let browser;
+  let started = Date.now();
   try {
     browser = await chromium.launch({
       executablePath: opts.chromium,
@@ -119,7 +121,16 @@ async function main() {
     });
     page.on('pageerror', (e) => { if (!controlFlow(String(e))) errors.push(`uncaught: ${e}`); });
     page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()}: ${r.url()}`); });
-    page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+    // What the page asked for, so that a failed request says whether it was the first of
+    // its URL and whether its response had come.
+    const requests = new Map();
+    page.on('request', (r) => requests.set(r.url(), (requests.get(r.url()) || 0) + 1));
+    page.on('requestfailed', async (r) => {
+      const response = await r.response().catch(() => null);
+      errors.push(`request failed: ${r.url()} ${r.failure()?.errorText} (request ${requests.get(r.url())} `
+        + `of this URL, ${response ? `response ${response.status()} had come` : 'no response'}, `
+        + `${Date.now() - started} ms after navigation)`);
+    });
 
     const body = (name) => page.evaluate((n) => document.body.getAttribute(n), name);
     const waitFor = async (what, fn, timeoutMs) => {
@@ -135,7 +146,7 @@ async function main() {
       throw new Error(`timed out after ${timeoutMs / 1000} s waiting for ${what} (the panel's message: "${message}")`);
     };
 
-    const started = Date.now();
+    started = Date.now();
     await page.goto(`${url}?speed=max&team-size=${opts.size}`);
     await waitFor('the first frame', async () => (await body('data-aspl-frames')) !== null, 90_000);
     figures.first_frame_ms = Number(await body('data-aspl-first-frame-ms'));
