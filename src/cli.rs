@@ -74,6 +74,7 @@ fn run_app(a: AppArgs) -> Result<()> {
         frames: a.frames,
         screenshot: a.screenshot,
         size: a.window,
+        problems: Vec::new(),
     });
     anyhow::ensure!(exit.is_success(), "the app stopped with an error");
     Ok(())

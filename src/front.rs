@@ -525,9 +525,7 @@ impl Front {
                 Ok(()) => {
                     self.sim.world_mut().resource_mut::<MatchConfig>().0 = next.clone();
                     self.config = next;
-                    if self.message.as_ref().is_some_and(|m| m.error) {
-                        self.message = None;
-                    }
+                    self.clear_error();
                 }
                 Err(e) => self.fail(format!("not applied: {e}")),
             }
@@ -714,6 +712,13 @@ impl Front {
         self.message = Some(Message { text, error: true });
     }
 
+    /// After a change that took effect, an earlier error no longer describes the match.
+    fn clear_error(&mut self) {
+        if self.message.as_ref().is_some_and(|m| m.error) {
+            self.message = None;
+        }
+    }
+
     /// Shows what happened (or why not) in the panel.
     pub fn report<E: std::fmt::Display>(&mut self, r: Result<String, E>) {
         self.message = Some(match r {
@@ -771,15 +776,12 @@ impl Front {
     fn load_config_text(&mut self, text: &str, what: &str) {
         match SimConfig::from_ron(text) {
             Ok(c) => {
-                let before = std::mem::replace(&mut self.draft, c);
+                self.draft = c;
                 if self.rebuild() {
                     self.message = Some(Message {
                         text: format!("loaded {what}"),
                         error: false,
                     });
-                } else {
-                    // The panel keeps what it showed before; the message says why not.
-                    self.draft = before;
                 }
             }
             Err(e) => self.fail(format!("{what}: {e}")),
@@ -814,11 +816,8 @@ impl Front {
     /// and each team's learning switch. Returns whether the new match stands; on success an
     /// earlier error no longer applies and is cleared.
     fn rebuild(&mut self) -> bool {
+        // `build_sim` validates the draft: an invalid one ends in the `Err` arm below.
         let config = self.draft.clone();
-        if let Err(e) = config.validate() {
-            self.fail(format!("not applied: {e}"));
-            return false;
-        }
         let old = self.policies().clone();
         let keep = Team::BOTH.map(|t| {
             let (was, now) = (self.config.team(t), config.team(t));
@@ -843,9 +842,7 @@ impl Front {
                 if self.selected.is_none_or(|id| id.number > size(id.team)) {
                     self.selected = self.first_robot(Team::Blue);
                 }
-                if self.message.as_ref().is_some_and(|m| m.error) {
-                    self.message = None;
-                }
+                self.clear_error();
                 true
             }
             Err(e) => {

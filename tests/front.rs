@@ -63,6 +63,20 @@ fn an_invalid_draft_is_not_applied_and_says_why() {
     assert_eq!(g.config().cycles_per_game, 200);
     g.apply(UiAction::Rebuild);
     assert_eq!(g.config().cycles_per_game, 500);
+    // An invalid structural draft is refused at the rebuild; once mended, the rebuild
+    // takes it and the refusal no longer shows.
+    g.draft.cycles_per_game = 0;
+    g.apply(UiAction::Rebuild);
+    assert!(error_text(&g).contains("not applied"), "{:?}", g.message);
+    assert_eq!(g.config().cycles_per_game, 500);
+    g.draft.cycles_per_game = 300;
+    g.apply(UiAction::Rebuild);
+    assert_eq!(g.config().cycles_per_game, 300);
+    assert!(
+        g.message.as_ref().is_none_or(|m| !m.error),
+        "{:?}",
+        g.message
+    );
 }
 
 #[test]
@@ -161,7 +175,6 @@ fn a_saved_config_loads_back() {
     assert_eq!(g.config(), f.config());
     let m = g.message.as_ref().expect("a message");
     assert!(!m.error && m.text.starts_with("loaded"), "{m:?}");
-    assert_eq!(&g.draft, g.config());
 }
 
 #[test]

@@ -41,13 +41,15 @@ pub struct AppOptions {
     pub screenshot: Option<PathBuf>,
     /// Window size in logical pixels.
     pub size: Option<(u32, u32)>,
+    /// What was wrong with the options (the browser's URL); the panel shows it at the start.
+    pub problems: Vec<String>,
 }
 
 impl AppOptions {
     /// The browser app's options from its URL's query string, such as
     /// `?team-size=3&speed=max&overlays=all`, and what was wrong with it (those parameters
-    /// keep their defaults).
-    pub fn from_query(search: &str) -> (AppOptions, Vec<String>) {
+    /// keep their defaults) in [`AppOptions::problems`].
+    pub fn from_query(search: &str) -> AppOptions {
         let mut options = AppOptions::default();
         let mut problems = Vec::new();
         for pair in search.trim_start_matches('?').split('&') {
@@ -73,7 +75,10 @@ impl AppOptions {
                 )),
             }
         }
-        (options, problems)
+        AppOptions {
+            problems,
+            ..options
+        }
     }
 }
 
@@ -190,11 +195,21 @@ struct Capture {
 /// Runs the app until its window closes (or `--frames` are done).
 pub fn run(options: AppOptions) -> AppExit {
     let mut front = Front::with_embedded_policies();
+    // The embedded policies' failure (if any) outlives the options' rebuild.
+    let startup = front.message.clone().filter(|m| m.error);
     if let Some(n) = options.team_size {
         front.apply(UiAction::SetTeamSize(n));
     }
     if let Some(s) = options.speed {
         front.apply(UiAction::SetSpeed(s));
+    }
+    let problems: Vec<String> = startup
+        .map(|m| m.text)
+        .into_iter()
+        .chain(options.problems.iter().cloned())
+        .collect();
+    if !problems.is_empty() {
+        front.fail(problems.join("; "));
     }
     let (w, h) = options.size.unwrap_or((1280, 800));
     let mut app = App::new();
@@ -457,15 +472,16 @@ mod tests {
 
     #[test]
     fn the_url_query_gives_the_options_and_names_what_is_wrong() {
-        let (o, problems) = AppOptions::from_query("?team-size=11&speed=max&overlays=all");
-        assert!(problems.is_empty(), "{problems:?}");
+        let o = AppOptions::from_query("?team-size=11&speed=max&overlays=all");
+        assert!(o.problems.is_empty(), "{:?}", o.problems);
         assert_eq!(o.team_size, Some(11));
         assert_eq!(o.speed, Some(Speed::Max));
         assert!(o.all_overlays);
-        let (o, problems) = AppOptions::from_query("");
-        assert!(problems.is_empty() && o.team_size.is_none() && o.speed.is_none());
-        let (o, problems) = AppOptions::from_query("?team-size=40&speed=fast&colour=red");
+        let o = AppOptions::from_query("");
+        assert!(o.problems.is_empty() && o.team_size.is_none() && o.speed.is_none());
+        let o = AppOptions::from_query("?team-size=40&speed=fast&colour=red");
         assert_eq!((o.team_size, o.speed), (None, None));
+        let problems = o.problems;
         assert_eq!(problems.len(), 3, "{problems:?}");
         assert!(problems[0].contains("team-size=40"), "{problems:?}");
         assert!(problems[1].contains("speed=fast"), "{problems:?}");

@@ -7,8 +7,10 @@
 //!   panel or a loaded config starts it again at 0), `data-aspl-cps` (cycles per second over
 //!   the last second), `data-aspl-sim-ms` (wall time spent simulating since the page
 //!   loaded), `data-aspl-team-size` (blue's size; the panel sets both) and
-//!   `data-aspl-message` (the panel's last message). The first frame also logs `aspl-soccer: first frame after N ms` to the
-//!   console and sets `data-aspl-first-frame-ms`.
+//!   `data-aspl-message` (the panel's last message). The first frame also logs
+//!   `aspl-soccer: first frame after N ms` to the console and sets
+//!   `data-aspl-first-frame-ms`.
+//! - What the URL got wrong is shown in the panel (and warned on the console).
 //! - Files: "Download" offers the config (`aspl-soccer.ron`) or a policy
 //!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker
 //!   (gzipped files are unpacked). The page's script reaches the same requests through the
@@ -88,8 +90,8 @@ pub fn request(r: Request) {
 
 /// Starts the app with the options in the page's URL.
 pub fn start() {
-    let (options, problems) = options_from_url();
-    for p in &problems {
+    let options = options_from_url();
+    for p in &options.problems {
         web_sys::console::warn_1(&format!("aspl-soccer: {p}").into());
     }
     super::run(options);
@@ -101,7 +103,7 @@ fn window() -> Option<web_sys::Window> {
 
 /// The app's options from the URL's query (`team-size`, `speed`, `overlays=all`), and what
 /// was wrong with it (those parameters are left at their defaults).
-fn options_from_url() -> (AppOptions, Vec<String>) {
+fn options_from_url() -> AppOptions {
     let search = window()
         .and_then(|w| w.location().search().ok())
         .unwrap_or_default();

@@ -1,5 +1,6 @@
 // The browser app, end to end: serves web/dist on 127.0.0.1, opens it in Debian's headless
 // Chromium (WebGL2 through SwiftShader) driven by playwright-core, and checks that it
+//   - names an unknown URL option in its panel,
 //   - draws its first frame and simulates at least --cycles decision cycles at "max" (the
 //     app's progress marker: data-aspl-* on <body>, see src/app/web.rs),
 //   - shows the pitch, both teams, the ball and the egui panel (screenshot pixels),
@@ -147,8 +148,12 @@ async function main() {
     };
 
     started = Date.now();
-    await page.goto(`${url}?speed=max&team-size=${opts.size}`);
+    // `colour=red` is not an option: the panel must say so, and the rest still apply.
+    await page.goto(`${url}?speed=max&team-size=${opts.size}&colour=red`);
     await waitFor('the first frame', async () => (await body('data-aspl-frames')) !== null, 90_000);
+    const urlMessage = await body('data-aspl-message');
+    check((urlMessage || '').includes('`colour=red` in the URL is not understood'),
+      `the panel names what the URL got wrong: "${urlMessage}"`);
     figures.first_frame_ms = Number(await body('data-aspl-first-frame-ms'));
     figures.first_frame_wall_ms = Date.now() - started;
     log(`first frame ${figures.first_frame_ms} ms after navigation (${figures.first_frame_wall_ms} ms by the test's clock)`);
