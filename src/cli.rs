@@ -164,6 +164,8 @@ struct MatchArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    #[command(flatten)]
+    eval: experiment::cli::EvalArgs,
 }
 
 fn load_config(path: &Path) -> Result<SimConfig> {
@@ -203,6 +205,7 @@ fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
         load: [a.load_blue, a.load_yellow],
         learn,
         progress: !a.quiet,
+        eval: a.eval.options(),
     })
 }
 

@@ -19,6 +19,7 @@ use bevy::prelude::*;
 use bevy_rapier2d::prelude::ExternalForce;
 
 use crate::logic::aspl::{LEVELS, Level, SUBSPACE};
+use crate::logic::attempts::KickClass;
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
 use crate::logic::field::Potentials;
 use crate::logic::pitch::{Pitch, RobotId, Team};
@@ -310,14 +311,8 @@ impl Front {
         let loaded = Team::BOTH.map(|t| {
             let team = config.team(t);
             let text = embedded_policy_text(t).map_err(|e| e.to_string())?;
-            TeamPolicy::from_json(
-                &text,
-                team.kind,
-                team.size,
-                &config.state,
-                config.learning.neutral_prior,
-            )
-            .map_err(|e| e.to_string())
+            TeamPolicy::from_json(&text, team.kind, team.size, &config.state, &config.learning)
+                .map_err(|e| e.to_string())
         });
         // A build whose embedded files no longer fit the code starts untrained, and says so.
         let failed: Vec<String> = Team::BOTH
@@ -477,8 +472,7 @@ impl Front {
             UiAction::ForgetPolicy(team) => {
                 let c = &self.config;
                 let t = c.team(team);
-                let fresh =
-                    TeamPolicy::new(t.kind, t.size, c.state.states(), c.learning.neutral_prior);
+                let fresh = TeamPolicy::new(t.kind, t.size, c.state.states(), &c.learning);
                 self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = fresh;
                 self.set_games_before();
             }
@@ -798,7 +792,7 @@ impl Front {
                 team.name()
             ));
         }
-        match TeamPolicy::from_json(text, t.kind, t.size, &c.state, c.learning.neutral_prior) {
+        match TeamPolicy::from_json(text, t.kind, t.size, &c.state, &c.learning) {
             Ok(p) => {
                 let games = p.games_trained;
                 self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = Some(p);
@@ -900,13 +894,12 @@ fn record_step(
     collisions: &mut VecDeque<CollisionMark>,
 ) {
     let events = world.resource::<StepEvents>();
-    for &(id, level, velocity) in &events.kicks {
-        let at = ball;
+    for k in &events.kicks {
         kicks.push_back(KickMark {
-            at,
-            velocity,
-            team: id.team,
-            pass: level == Level::Pass,
+            at: k.from,
+            velocity: k.velocity,
+            team: k.by.team,
+            pass: matches!(k.class, KickClass::Pass { .. }),
             frame,
             step,
         });

@@ -22,12 +22,108 @@ use crate::logic::policy::{PolicyError, TeamPolicy};
 use crate::sim::{GameReport, LearnControl, Policies, TeamStats, headless_app, play_game};
 
 /// The files a finished run writes; any of them present means the folder holds results.
-pub const RUN_FILES: [&str; 4] = [
+pub const RUN_FILES: [&str; 5] = [
     "curve.csv",
+    "eval.csv",
     "summary.json",
     "blue.policy.json",
     "yellow.policy.json",
 ];
+
+/// Frozen checkpoint evaluation (SPEC section 7): at game 0 and every `every` games of a
+/// training run, each learning team's current tables are frozen and play `games` greedy
+/// games against each reference opponent, on seeds of their own (`seed`, the same at every
+/// checkpoint, so checkpoints differ only in the tables). The world's noise makes every one
+/// of those games a different trial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvalOptions {
+    /// Games between checkpoints; 0 turns the evaluation off.
+    pub every: u32,
+    /// Games per checkpoint and opponent.
+    pub games: u32,
+    /// Decision cycles per evaluation game.
+    pub cycles: u32,
+    /// Seed of the evaluation games: kept apart from training seeds, and the same at every
+    /// checkpoint.
+    pub seed: u64,
+    /// The reference opponents: `scripted`, and `aspl` (an untrained ASPL team of the run's
+    /// config: its rule ε with the neutral parameters).
+    pub opponents: Vec<TeamKind>,
+}
+
+impl Default for EvalOptions {
+    fn default() -> Self {
+        EvalOptions {
+            every: 100,
+            games: 20,
+            cycles: 600,
+            seed: DEFAULT_EVAL_SEED,
+            opponents: vec![TeamKind::Scripted, TeamKind::Aspl],
+        }
+    }
+}
+
+impl EvalOptions {
+    /// No checkpoint evaluation.
+    pub fn off() -> EvalOptions {
+        EvalOptions {
+            every: 0,
+            ..EvalOptions::default()
+        }
+    }
+
+    /// The checkpoints of a run of `games` games: 0, every `every` games, and the end.
+    pub fn checkpoints(&self, games: u32) -> Vec<u32> {
+        if self.every == 0 || self.games == 0 || self.opponents.is_empty() {
+            return Vec::new();
+        }
+        let mut at: Vec<u32> = (0..=games).step_by(self.every as usize).collect();
+        if at.last() != Some(&games) {
+            at.push(games);
+        }
+        at
+    }
+}
+
+/// The default seed of evaluation games, far from the small training seeds.
+pub const DEFAULT_EVAL_SEED: u64 = 1_000_000;
+
+/// One row of `eval.csv`: a learning team's frozen tables after `games_trained` games,
+/// against one reference opponent, summed over the checkpoint's games.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EvalRow {
+    /// Training games played before the checkpoint.
+    pub games_trained: u32,
+    /// The evaluated team's side.
+    pub team: Team,
+    /// The evaluated team's kind.
+    pub kind: TeamKind,
+    /// The reference opponent.
+    pub opponent: TeamKind,
+    /// Evaluation games played.
+    pub games: u32,
+    /// Decision cycles played.
+    pub cycles: u64,
+    /// Goals scored.
+    pub goals_for: u32,
+    /// Goals conceded.
+    pub goals_against: u32,
+    /// (goals for − goals against) / games.
+    pub goal_diff_per_game: f64,
+    /// Table 2 shots.
+    pub shots: u32,
+    /// Shots that scored.
+    pub shots_scored: u32,
+    /// Table 2 passes.
+    pub passes: u32,
+    /// Passes completed.
+    pub passes_completed: u32,
+    /// Own-team collision episodes.
+    pub collisions_own: u32,
+    /// Kicks of any kind.
+    pub kicks: u32,
+}
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -48,6 +144,8 @@ pub struct RunOptions {
     pub learn: bool,
     /// Show a progress bar on stderr (it stays hidden when stderr is not a terminal).
     pub progress: bool,
+    /// Frozen checkpoint evaluation while training (ignored by eval runs).
+    pub eval: EvalOptions,
 }
 
 /// Why a run could not be done.
@@ -159,6 +257,10 @@ pub struct Summary {
     pub cycles_per_second: f64,
     /// The seed.
     pub seed: u64,
+    /// The checkpoint evaluation (train only; `every` 0 when off).
+    pub eval: EvalOptions,
+    /// Wall-clock seconds spent in checkpoint evaluation (included in `wall_seconds`).
+    pub eval_seconds: f64,
     /// The full config used.
     pub config: SimConfig,
 }
@@ -230,6 +332,8 @@ pub struct RunResult {
     pub games: Vec<GameReport>,
     /// The final tables of each learning team.
     pub policies: [Option<TeamPolicy>; 2],
+    /// The rows written to `eval.csv` (empty without checkpoint evaluation).
+    pub eval: Vec<EvalRow>,
 }
 
 /// Checks the request and loads the starting policies; touches no file.
@@ -241,6 +345,26 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
     }
     if opts.block == 0 {
         return Err(RunError::Invalid("--block must be at least 1".into()));
+    }
+    let e = &opts.eval;
+    if opts.learn && e.every > 0 {
+        if e.games == 0 {
+            return Err(RunError::Invalid("--eval-games must be at least 1".into()));
+        }
+        if !(1..=1_000_000).contains(&e.cycles) {
+            return Err(RunError::Invalid(
+                "--eval-cycles must be 1 to 1000000".into(),
+            ));
+        }
+        if let Some(k) = e
+            .opponents
+            .iter()
+            .find(|k| !matches!(k, TeamKind::Scripted | TeamKind::Aspl | TeamKind::Random))
+        {
+            return Err(RunError::Invalid(format!(
+                "--eval-opponents: `{k}` cannot be a reference opponent; use scripted, aspl (untrained) or random"
+            )));
+        }
     }
     let mut loaded = [None, None];
     for team in Team::BOTH {
@@ -267,11 +391,12 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
             path: path.clone(),
             source,
         })?;
-        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state, c.learning.neutral_prior)
-            .map_err(|source| RunError::Policy {
+        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state, &c.learning).map_err(
+            |source| RunError::Policy {
                 path: path.clone(),
                 source,
-            })?;
+            },
+        )?;
         loaded[team.index()] = Some(p);
     }
     Ok(loaded)
@@ -355,6 +480,33 @@ fn play(
     let mut totals = [TeamStats::default(), TeamStats::default()];
     let mut collisions_all = 0;
     let mut cycles = 0u64;
+    let checkpoints = if opts.learn {
+        opts.eval.checkpoints(opts.games)
+    } else {
+        Vec::new()
+    };
+    let mut eval_rows = Vec::new();
+    let mut eval_seconds = 0.0;
+    let mut checkpoint =
+        |app: &bevy::app::App, done: u32, rows: &mut Vec<EvalRow>| -> Result<(), RunError> {
+            if !checkpoints.contains(&done) {
+                return Ok(());
+            }
+            let t0 = Instant::now();
+            bar.set_message(format!("evaluating the tables of game {done}"));
+            let policies = &app.world().resource::<Policies>().0;
+            for team in Team::BOTH {
+                let Some(p) = &policies[team.index()] else {
+                    continue;
+                };
+                for &opponent in &opts.eval.opponents {
+                    rows.push(evaluate(c, team, p, opponent, done, &opts.eval)?);
+                }
+            }
+            eval_seconds += t0.elapsed().as_secs_f64();
+            Ok(())
+        };
+    checkpoint(&app, 0, &mut eval_rows)?;
     for g in 0..opts.games {
         let report = play_game(&mut app);
         for (acc, s) in totals.iter_mut().zip(&report.stats.teams) {
@@ -375,9 +527,11 @@ fn play(
             totals[1].goals,
             cycles as f64 / secs
         ));
+        checkpoint(&app, done, &mut eval_rows)?;
         bar.inc(1);
         on_game();
     }
+    drop(checkpoint);
     bar.finish_and_clear();
     let wall_seconds = start.elapsed().as_secs_f64();
     let policies = app.world().resource::<Policies>().0.clone();
@@ -392,6 +546,12 @@ fn play(
         wall_seconds,
         cycles_per_second: cycles as f64 / wall_seconds.max(1e-9),
         seed: c.seed,
+        eval: if checkpoints_on(opts) {
+            opts.eval.clone()
+        } else {
+            EvalOptions::off()
+        },
+        eval_seconds,
         config: c.clone(),
     };
     Ok(RunResult {
@@ -399,6 +559,62 @@ fn play(
         curve,
         games,
         policies,
+        eval: eval_rows,
+    })
+}
+
+/// Whether `opts` evaluates checkpoints.
+fn checkpoints_on(opts: &RunOptions) -> bool {
+    opts.learn && !opts.eval.checkpoints(opts.games).is_empty()
+}
+
+/// Plays `e.games` frozen, greedy games of `policy` (on `team`'s side of `config`) against
+/// the reference `opponent`, on the evaluation seed, and sums them into an [`EvalRow`].
+pub fn evaluate(
+    config: &SimConfig,
+    team: Team,
+    policy: &TeamPolicy,
+    opponent: TeamKind,
+    games_trained: u32,
+    e: &EvalOptions,
+) -> Result<EvalRow, RunError> {
+    let mut c = config.clone();
+    c.seed = e.seed;
+    c.cycles_per_game = e.cycles;
+    c.team_mut(team.opponent()).kind = opponent;
+    c.team_mut(team.opponent()).size = config.team(team).size;
+    let mut app = headless_app(c)?;
+    {
+        let world = app.world_mut();
+        // The opponent keeps the fresh (untrained) tables the app starts with.
+        world.resource_mut::<Policies>().0[team.index()] = Some(policy.clone());
+        world.resource_mut::<LearnControl>().learning = [false, false];
+    }
+    let mut own = TeamStats::default();
+    let mut against = 0;
+    let mut cycles = 0;
+    for _ in 0..e.games {
+        let r = play_game(&mut app);
+        own.add(&r.stats.teams[team.index()]);
+        against += r.stats.teams[team.opponent().index()].goals;
+        cycles += u64::from(r.cycles);
+    }
+    Ok(EvalRow {
+        games_trained,
+        team,
+        kind: config.team(team).kind,
+        opponent,
+        games: e.games,
+        cycles,
+        goals_for: own.goals,
+        goals_against: against,
+        goal_diff_per_game: (f64::from(own.goals) - f64::from(against)) / f64::from(e.games.max(1)),
+        shots: own.shots,
+        shots_scored: own.shots_scored,
+        passes: own.passes,
+        passes_completed: own.passes_completed,
+        collisions_own: own.collisions_own,
+        kicks: own.kicks,
     })
 }
 
@@ -428,6 +644,17 @@ pub fn run_with_progress(
         .into_inner()
         .map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
     write_atomic(&opts.out.join("curve.csv"), &csv_bytes)?;
+    if !result.eval.is_empty() {
+        let mut out = csv::Writer::from_writer(Vec::new());
+        for row in &result.eval {
+            out.serialize(row)
+                .map_err(|e| RunError::Invalid(format!("eval.csv: {e}")))?;
+        }
+        let bytes = out
+            .into_inner()
+            .map_err(|e| RunError::Invalid(format!("eval.csv: {e}")))?;
+        write_atomic(&opts.out.join("eval.csv"), &bytes)?;
+    }
     if opts.learn {
         for team in Team::BOTH {
             if let Some(p) = &result.policies[team.index()] {

@@ -10,6 +10,7 @@ use aspl_soccer::experiment::merge::merge;
 use aspl_soccer::experiment::stats::t_975;
 use aspl_soccer::experiment::{ExperimentOptions, Manifest, Shard, experiment};
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
+use aspl_soccer::run::EvalOptions;
 
 /// 1 v 1 and 5 v 5 (Table 2's size), 2 seeds, 3 games of 200 cycles, one game per block.
 fn manifest() -> Manifest {
@@ -17,7 +18,17 @@ fn manifest() -> Manifest {
         cycles_per_game: 200,
         ..SimConfig::default()
     };
-    Manifest::new(&config, &[5, 1], 2, 3, 1, [TeamKind::Aspl, TeamKind::Q]).unwrap()
+    Manifest::new(
+        &config,
+        &[5, 1],
+        2,
+        3,
+        1,
+        [TeamKind::Aspl, TeamKind::Q],
+        EvalOptions::off(),
+        Vec::new(),
+    )
+    .unwrap()
 }
 
 fn options(out: &Path, jobs: usize, shard: Option<Shard>) -> ExperimentOptions {
@@ -256,6 +267,8 @@ fn an_interrupted_experiment_resumes() {
         3,
         1,
         [TeamKind::Aspl, TeamKind::Q],
+        EvalOptions::off(),
+        Vec::new(),
     )
     .unwrap();
     experiment(&opts).unwrap();

@@ -7,8 +7,9 @@ use clap::Args;
 
 use super::merge::merge;
 use super::report::{Report, write_report};
-use super::{ExperimentError, ExperimentOptions, Manifest, Shard, experiment, file_err};
+use super::{ExperimentError, ExperimentOptions, Manifest, Shard, Variant, experiment, file_err};
 use crate::logic::config::{SimConfig, TeamKind};
+use crate::run::EvalOptions;
 
 /// Flags of `aspl-soccer experiment`.
 #[derive(Args, Debug)]
@@ -52,6 +53,66 @@ pub struct ExperimentArgs {
     /// No progress bars and no line per finished run.
     #[arg(long)]
     pub quiet: bool,
+    /// An ablation arm: NAME=FILE.ron, a config played over the same team sizes and seeds
+    /// as the base config, into runs/NAME/ (repeatable). The report compares the arms.
+    #[arg(long = "variant", value_name = "NAME=FILE")]
+    pub variants: Vec<String>,
+    #[command(flatten)]
+    pub eval: EvalArgs,
+}
+
+/// The flags of frozen checkpoint evaluation, shared by `train` and `experiment`.
+#[derive(Args, Debug, Clone)]
+pub struct EvalArgs {
+    /// Evaluate the frozen tables at game 0 and every K games of training (train and
+    /// experiment; 0: off).
+    #[arg(long, value_name = "K", default_value_t = 100)]
+    pub eval_every: u32,
+    /// Frozen greedy games per checkpoint and reference opponent.
+    #[arg(long, value_name = "M", default_value_t = 20)]
+    pub eval_games: u32,
+    /// Decision cycles per evaluation game.
+    #[arg(long, value_name = "C", default_value_t = 600)]
+    pub eval_cycles: u32,
+    /// Seed of the evaluation games (keep it apart from the training seeds).
+    #[arg(long, value_name = "S", default_value_t = crate::run::DEFAULT_EVAL_SEED)]
+    pub eval_seed: u64,
+    /// The reference opponents, comma-separated: scripted, aspl (untrained), random.
+    #[arg(long, value_delimiter = ',', default_value = "scripted,aspl")]
+    pub eval_opponents: Vec<TeamKind>,
+}
+
+impl EvalArgs {
+    /// The evaluation these flags ask for.
+    pub fn options(&self) -> EvalOptions {
+        EvalOptions {
+            every: self.eval_every,
+            games: self.eval_games,
+            cycles: self.eval_cycles,
+            seed: self.eval_seed,
+            opponents: self.eval_opponents.clone(),
+        }
+    }
+}
+
+/// Reads a config file, naming the file in any error.
+fn read_config(p: &std::path::Path) -> Result<SimConfig, ExperimentError> {
+    let text =
+        std::fs::read_to_string(p).map_err(|e| file_err(p, format!("cannot read config: {e}")))?;
+    SimConfig::from_ron(&text).map_err(|e| file_err(p, e))
+}
+
+/// Parses `NAME=FILE.ron` into a variant.
+fn parse_variant(arg: &str) -> Result<Variant, ExperimentError> {
+    let Some((name, file)) = arg.split_once('=') else {
+        return Err(ExperimentError::Invalid(format!(
+            "--variant `{arg}`: expected NAME=FILE.ron"
+        )));
+    };
+    Ok(Variant {
+        name: name.trim().to_string(),
+        config: read_config(std::path::Path::new(file.trim()))?,
+    })
 }
 
 /// Flags of `aspl-soccer merge`.
@@ -76,13 +137,14 @@ impl ExperimentArgs {
     /// The options these flags ask for.
     pub fn options(&self) -> Result<ExperimentOptions, ExperimentError> {
         let mut config = match &self.config {
-            Some(p) => {
-                let text = std::fs::read_to_string(p)
-                    .map_err(|e| file_err(p, format!("cannot read config: {e}")))?;
-                SimConfig::from_ron(&text).map_err(|e| file_err(p, e))?
-            }
+            Some(p) => read_config(p)?,
             None => SimConfig::default(),
         };
+        let variants = self
+            .variants
+            .iter()
+            .map(|v| parse_variant(v))
+            .collect::<Result<Vec<_>, _>>()?;
         if let Some(s) = self.seed {
             config.seed = s;
         }
@@ -100,6 +162,8 @@ impl ExperimentArgs {
             self.games,
             self.block,
             matchup,
+            self.eval.options(),
+            variants,
         )?;
         let jobs = self
             .jobs

@@ -60,10 +60,10 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeOutcome, ExperimentE
         let mut finished = Vec::new();
         for s in &sources {
             if let RunState::Finished(_) = run_state(s, &m, r)? {
-                finished.push(run_dir(s, r));
+                finished.push(run_dir(s, &m, r));
             }
         }
-        let here = run_dir(out, r);
+        let here = run_dir(out, &m, r);
         let out_state = run_state(out, &m, r)?;
         let done = matches!(out_state, RunState::Finished(_));
         let mut reference = done.then(|| here.clone());
@@ -87,7 +87,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeOutcome, ExperimentE
             continue;
         }
         let Some(src) = finished.first() else {
-            missing.push(r.name());
+            missing.push(r.name_in(&m));
             continue;
         };
         if let RunState::Unfinished(_) = out_state {

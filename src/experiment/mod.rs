@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::logic::config::{ConfigError, MAX_TEAM_SIZE, SimConfig, TeamKind};
-use crate::run::{RUN_FILES, RunError, RunOptions, run_with_progress, write_atomic};
+use crate::run::{EvalOptions, RUN_FILES, RunError, RunOptions, run_with_progress, write_atomic};
 
 /// The manifest's file name in an experiment folder.
 pub const MANIFEST_FILE: &str = "experiment.json";
@@ -43,7 +43,7 @@ pub const RUNS_DIR: &str = "runs";
 /// The manifest's `format` field.
 pub const MANIFEST_FORMAT: &str = "aspl-soccer-experiment";
 /// The manifest's `version` field.
-pub const MANIFEST_VERSION: u32 = 1;
+pub const MANIFEST_VERSION: u32 = 2;
 
 /// Why an experiment, merge or report could not be done.
 #[derive(Debug, Error)]
@@ -128,6 +128,8 @@ impl fmt::Display for Shard {
 /// One run of the grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct RunSpec {
+    /// The arm: 0 the base config, `i` the manifest's variant `i − 1`.
+    pub arm: usize,
     /// Robots per team.
     pub team_size: usize,
     /// Which seed, from 0.
@@ -135,9 +137,27 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
-    /// The run's folder name under `runs/`.
-    pub fn name(&self) -> String {
+    /// The run of the base arm at `team_size` and `seed_index`.
+    pub fn base(team_size: usize, seed_index: u32) -> RunSpec {
+        RunSpec {
+            arm: 0,
+            team_size,
+            seed_index,
+        }
+    }
+
+    /// The run's folder name in its arm's folder.
+    pub fn leaf(&self) -> String {
         format!("size-{:02}-seed-{}", self.team_size, self.seed_index)
+    }
+
+    /// The run's name: its folder under `runs/` (`size-NN-seed-K` for the base arm,
+    /// `VARIANT/size-NN-seed-K` for a variant's).
+    pub fn name_in(&self, m: &Manifest) -> String {
+        match self.arm {
+            0 => self.leaf(),
+            i => format!("{}/{}", m.variants[i - 1].name, self.leaf()),
+        }
     }
 
     /// Whether the match-up's sides are swapped (odd seed indices).
@@ -156,6 +176,21 @@ impl RunSpec {
         2 + self.team_size as u64
     }
 }
+
+/// One arm of an ablation (`experiment --variant NAME=FILE.ron`): a config played over the
+/// same team sizes and seeds as the base config, into `runs/NAME/`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Variant {
+    /// The arm's name (letters, digits, `-`, `_`; not `base`).
+    pub name: String,
+    /// Its config; team sizes, kinds, seed and cycles per game are set per run as for the
+    /// base config.
+    pub config: SimConfig,
+}
+
+/// The name of the base arm in reports.
+pub const BASE_ARM: &str = "base";
 
 /// The seed of seed index `index`: `base + index`, so seed index 0 replays `train --seed base`.
 pub fn run_seed(base: u64, index: u32) -> u64 {
@@ -187,6 +222,12 @@ pub struct Manifest {
     /// The config of the first run (team size `team_sizes[0]`, seed index 0); the other runs
     /// differ from it only in team sizes, seed and sides.
     pub config: SimConfig,
+    /// The frozen checkpoint evaluation of every run (off in version-1 manifests).
+    #[serde(default = "EvalOptions::off")]
+    pub eval: EvalOptions,
+    /// The ablation arms besides the base config (none in version-1 manifests).
+    #[serde(default)]
+    pub variants: Vec<Variant>,
 }
 
 impl Manifest {
@@ -200,6 +241,8 @@ impl Manifest {
         games: u32,
         block: u32,
         matchup: [TeamKind; 2],
+        eval: EvalOptions,
+        variants: Vec<Variant>,
     ) -> Result<Manifest, ExperimentError> {
         let mut sizes = team_sizes.to_vec();
         sizes.sort_unstable();
@@ -220,12 +263,26 @@ impl Manifest {
             base_seed: base.seed,
             matchup,
             config: base.clone(),
+            eval,
+            variants: variants
+                .into_iter()
+                .map(|mut v| {
+                    // Only the method differs between arms: one seed and game length.
+                    v.config.seed = base.seed;
+                    v.config.cycles_per_game = base.cycles_per_game;
+                    v
+                })
+                .collect(),
         };
         if let Some(&first) = m.team_sizes.first() {
-            m.config = m.run_config(RunSpec {
-                team_size: first,
-                seed_index: 0,
-            });
+            m.config = m.run_config(RunSpec::base(first, 0));
+            for i in 0..m.variants.len() {
+                m.variants[i].config = m.run_config(RunSpec {
+                    arm: i + 1,
+                    team_size: first,
+                    seed_index: 0,
+                });
+            }
         }
         m.validate()?;
         Ok(m)
@@ -234,11 +291,31 @@ impl Manifest {
     /// Checks every field; the error names the first bad one.
     pub fn validate(&self) -> Result<(), ExperimentError> {
         let bad = |s: String| Err(ExperimentError::Invalid(s));
-        if self.format != MANIFEST_FORMAT || self.version != MANIFEST_VERSION {
+        if self.format != MANIFEST_FORMAT || !(1..=MANIFEST_VERSION).contains(&self.version) {
             return bad(format!(
-                "not a {MANIFEST_FORMAT} manifest version {MANIFEST_VERSION} (format `{}`, version {})",
+                "not a {MANIFEST_FORMAT} manifest of version 1 to {MANIFEST_VERSION} (format `{}`, version {})",
                 self.format, self.version
             ));
+        }
+        let mut names = vec![BASE_ARM];
+        for v in &self.variants {
+            let ok = !v.name.is_empty()
+                && v.name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+            if !ok {
+                return bad(format!(
+                    "--variant `{}`: a variant's name takes letters, digits, - and _ only",
+                    v.name
+                ));
+            }
+            if names.contains(&v.name.as_str()) {
+                return bad(format!(
+                    "--variant `{}`: the name is taken (by the base arm or another variant)",
+                    v.name
+                ));
+            }
+            names.push(&v.name);
         }
         if self.team_sizes.is_empty() {
             return bad("--team-sizes is empty: give at least one team size, e.g. 1,3,5,11".into());
@@ -275,6 +352,9 @@ impl Manifest {
                 return bad("`human` needs the desktop app; an experiment takes aspl, q, scripted or random".into());
             }
         }
+        if self.eval.every > 0 && (self.eval.games == 0 || self.eval.cycles == 0) {
+            return bad("--eval-games and --eval-cycles must be at least 1".into());
+        }
         if self.cycles != self.config.cycles_per_game {
             return bad(format!(
                 "cycles {} differs from config.cycles_per_game {}",
@@ -288,18 +368,28 @@ impl Manifest {
     }
 
     /// Every run, in the order they are scheduled: largest team size first (the longest
-    /// runs), then by seed index.
+    /// runs), then by arm and seed index.
     pub fn runs(&self) -> Vec<RunSpec> {
         let mut runs = Vec::new();
         for &team_size in self.team_sizes.iter().rev() {
-            for seed_index in 0..self.seeds {
-                runs.push(RunSpec {
-                    team_size,
-                    seed_index,
-                });
+            for arm in 0..=self.variants.len() {
+                for seed_index in 0..self.seeds {
+                    runs.push(RunSpec {
+                        arm,
+                        team_size,
+                        seed_index,
+                    });
+                }
             }
         }
         runs
+    }
+
+    /// The arms' names: `base`, then the variants'.
+    pub fn arm_names(&self) -> Vec<&str> {
+        std::iter::once(BASE_ARM)
+            .chain(self.variants.iter().map(|v| v.name.as_str()))
+            .collect()
     }
 
     /// The runs of `shard` (all runs without one).
@@ -318,7 +408,10 @@ impl Manifest {
 
     /// The full config of run `r`.
     pub fn run_config(&self, r: RunSpec) -> SimConfig {
-        let mut c = self.config.clone();
+        let mut c = match r.arm {
+            0 => self.config.clone(),
+            i => self.variants[i - 1].config.clone(),
+        };
         c.seed = run_seed(self.base_seed, r.seed_index);
         c.blue.size = r.team_size;
         c.yellow.size = r.team_size;
@@ -333,11 +426,12 @@ impl Manifest {
             config: self.run_config(r),
             games: self.games,
             block: self.block,
-            out: run_dir(out, r),
+            out: run_dir(out, self, r),
             force: false,
             load: [None, None],
             learn: true,
             progress: false,
+            eval: self.eval.clone(),
         }
     }
 
@@ -407,8 +501,8 @@ fn diff_values(path: &str, a: &serde_json::Value, b: &serde_json::Value, out: &m
 }
 
 /// Run `r`'s folder in experiment folder `out`.
-pub fn run_dir(out: &Path, r: RunSpec) -> PathBuf {
-    out.join(RUNS_DIR).join(r.name())
+pub fn run_dir(out: &Path, m: &Manifest, r: RunSpec) -> PathBuf {
+    out.join(RUNS_DIR).join(r.name_in(m))
 }
 
 /// A team's totals as read back from a run's `summary.json`.
@@ -428,8 +522,11 @@ pub struct TeamTotals {
     pub passes: u64,
     /// Passes whose next toucher was a teammate.
     pub passes_completed: u64,
-    /// Contacts between two robots of the team.
+    /// Own-team collision episodes.
     pub collisions_own: u64,
+    /// Kicks of any kind (absent in summaries made before Table 2's attempts).
+    #[serde(default)]
+    pub kicks: u64,
     /// Distinct states in the team's tables at the end.
     pub states_visited: usize,
 }
@@ -451,6 +548,9 @@ pub struct RunSummary {
     pub wall_seconds: f64,
     /// The seed.
     pub seed: u64,
+    /// The checkpoint evaluation (off in summaries made before it existed).
+    #[serde(default = "EvalOptions::off")]
+    pub eval: EvalOptions,
     /// The full config.
     pub config: SimConfig,
 }
@@ -477,7 +577,7 @@ pub enum RunState {
 /// made by another config or game count is an error, not a run to redo: the folder holds
 /// someone's results.
 pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, ExperimentError> {
-    let dir = run_dir(out, r);
+    let dir = run_dir(out, m, r);
     let summary = dir.join("summary.json");
     let text = match fs::read_to_string(&summary) {
         Ok(t) => t,
@@ -502,7 +602,7 @@ pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, Exper
         }
     };
     let want = m.run_config(r);
-    if s.config != want || s.games != m.games || s.mode != "train" {
+    if s.config != want || s.games != m.games || s.mode != "train" || s.eval != m.eval {
         let mut d = Vec::new();
         diff_values(
             "config",
@@ -515,6 +615,9 @@ pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, Exper
         }
         if s.mode != "train" {
             d.push(format!("mode: {} vs train", s.mode));
+        }
+        if s.eval != m.eval {
+            d.push(format!("eval: {:?} vs {:?}", s.eval, m.eval));
         }
         return Err(file_err(
             &summary,
@@ -674,9 +777,9 @@ pub fn experiment(opts: &ExperimentOptions) -> Result<ExperimentOutcome, Experim
             RunState::Missing => pending.push(r),
             RunState::Unfinished(why) => {
                 if opts.progress {
-                    eprintln!("redoing {} ({why})", r.name());
+                    eprintln!("redoing {} ({why})", r.name_in(m));
                 }
-                clear_unfinished(&run_dir(&opts.out, r))?;
+                clear_unfinished(&run_dir(&opts.out, m, r))?;
                 redone += 1;
                 pending.push(r);
             }
@@ -697,7 +800,7 @@ pub fn experiment(opts: &ExperimentOptions) -> Result<ExperimentOutcome, Experim
     let mut missing = Vec::new();
     for r in m.runs() {
         if !matches!(run_state(&opts.out, m, r)?, RunState::Finished(_)) {
-            missing.push(r.name());
+            missing.push(r.name_in(m));
         }
     }
     let report = if missing.is_empty() {
@@ -776,7 +879,7 @@ fn execute(
                                 multi.suspend(|| {
                                     eprintln!(
                                         "done {} ({n}/{}): blue {} {} : {} {} yellow in {:.0} s",
-                                        r.name(),
+                                        r.name_in(m),
                                         pending.len(),
                                         s.blue.kind,
                                         s.blue.stats.goals,
@@ -789,7 +892,7 @@ fn execute(
                             timings.lock().expect("no worker panics").push((
                                 i,
                                 RunTiming {
-                                    run: r.name(),
+                                    run: r.name_in(m),
                                     team_size: r.team_size,
                                     start_s: t0,
                                     end_s: t1,
@@ -801,7 +904,7 @@ fn execute(
                             errors
                                 .lock()
                                 .expect("no worker panics")
-                                .push(format!("run {}: {e}", r.name()));
+                                .push(format!("run {}: {e}", r.name_in(m)));
                         }
                     }
                 }
@@ -830,6 +933,8 @@ mod tests {
             10,
             20,
             [TeamKind::Aspl, TeamKind::Q],
+            EvalOptions::off(),
+            Vec::new(),
         )
     }
 
@@ -861,14 +966,8 @@ mod tests {
     #[test]
     fn seeds_and_sides_follow_the_seed_index() {
         let m = manifest(&[2], 2).unwrap();
-        let even = m.run_config(RunSpec {
-            team_size: 2,
-            seed_index: 0,
-        });
-        let odd = m.run_config(RunSpec {
-            team_size: 2,
-            seed_index: 1,
-        });
+        let even = m.run_config(RunSpec::base(2, 0));
+        let odd = m.run_config(RunSpec::base(2, 1));
         assert_eq!((even.seed, odd.seed), (7, 8));
         assert_eq!(
             (even.blue.kind, even.yellow.kind),

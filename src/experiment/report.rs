@@ -19,7 +19,7 @@ use super::{
     run_state,
 };
 use crate::logic::config::TeamKind;
-use crate::run::{CurveRow, write_atomic};
+use crate::run::{CurveRow, EvalRow, write_atomic};
 use plotters::style::Color as _;
 
 /// Blocks on each side of a block in the moving average that locates a curve's maximum.
@@ -37,6 +37,8 @@ pub struct RunData {
     pub summary: RunSummary,
     /// Its `curve.csv`.
     pub curve: Vec<CurveRow>,
+    /// Its `eval.csv` (empty when the run had no checkpoint evaluation).
+    pub eval: Vec<EvalRow>,
 }
 
 impl RunData {
@@ -67,15 +69,15 @@ pub fn load_runs(dir: &Path, m: &Manifest) -> Result<Vec<RunData>, ExperimentErr
         let summary = match run_state(dir, m, spec)? {
             RunState::Finished(s) => *s,
             RunState::Missing => {
-                unfinished.push(format!("{} (not run)", spec.name()));
+                unfinished.push(format!("{} (not run)", spec.name_in(m)));
                 continue;
             }
             RunState::Unfinished(why) => {
-                unfinished.push(format!("{} ({why})", spec.name()));
+                unfinished.push(format!("{} ({why})", spec.name_in(m)));
                 continue;
             }
         };
-        let path = run_dir(dir, spec).join("curve.csv");
+        let path = run_dir(dir, m, spec).join("curve.csv");
         let mut reader = csv::Reader::from_path(&path).map_err(|e| file_err(&path, e))?;
         let curve: Vec<CurveRow> = reader
             .deserialize()
@@ -91,10 +93,22 @@ pub fn load_runs(dir: &Path, m: &Manifest) -> Result<Vec<RunData>, ExperimentErr
                 ),
             ));
         }
+        let eval_path = run_dir(dir, m, spec).join("eval.csv");
+        let eval: Vec<EvalRow> = if m.eval.checkpoints(m.games).is_empty() {
+            Vec::new()
+        } else {
+            let mut reader =
+                csv::Reader::from_path(&eval_path).map_err(|e| file_err(&eval_path, e))?;
+            reader
+                .deserialize()
+                .collect::<Result<_, _>>()
+                .map_err(|e| file_err(&eval_path, format!("not a valid eval.csv: {e}")))?
+        };
         runs.push(RunData {
             spec,
             summary,
             curve,
+            eval,
         });
     }
     if !unfinished.is_empty() {
@@ -210,7 +224,9 @@ fn mean_ci(xs: &[f64]) -> MeanCi {
 
 /// The runs of team size `n`, by seed index.
 fn runs_of(runs: &[RunData], n: usize) -> Vec<&RunData> {
-    runs.iter().filter(|r| r.spec.team_size == n).collect()
+    runs.iter()
+        .filter(|r| r.spec.arm == 0 && r.spec.team_size == n)
+        .collect()
 }
 
 /// Per team size and block, the mean and interval over seeds of each algorithm's goals.

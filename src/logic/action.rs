@@ -29,6 +29,10 @@ pub struct RobotParams {
     pub kick_margin_m: f32,
     /// Half-angle of the front cone in which the ball is kickable (degrees).
     pub kick_cone_deg: f32,
+    /// A kick goes at most this far off the robot's heading (degrees); a kick aimed wider
+    /// first brings the robot round behind the ball. 180: any direction away from the robot
+    /// (the kick only has to leave its front half-plane).
+    pub kick_max_off_heading_deg: f32,
     /// Largest turn rate of the body (rad/s).
     pub turn_rate_max: f32,
     /// Linear damping of the ball (1/s): its rolling friction.
@@ -43,9 +47,60 @@ impl Default for RobotParams {
             kick_speed_max_mps: 3.0,
             kick_margin_m: 0.03,
             kick_cone_deg: 60.0,
+            kick_max_off_heading_deg: 180.0,
             turn_rate_max: 12.0,
             ball_damping: 0.6,
         }
+    }
+}
+
+/// The world's noise: how far a real small-size robot's kicks and motors stray from what
+/// was commanded. Each draw comes from the robot's own seeded stream, so a noisy match is
+/// still the same bits for the same seed; with every deviation 0 nothing is drawn.
+///
+/// The defaults are of the order of a MiroSot / small-size robot: wheel slip and motor
+/// spread of about 10 % in force and 5 degrees in direction, and a kick (a push of the
+/// robot's front) that strays by about 4 degrees and 8 % in speed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Noise {
+    /// Standard deviation of a kick's direction (degrees).
+    pub kick_direction_sd_deg: f32,
+    /// Standard deviation of a kick's speed, as a fraction of the commanded speed.
+    pub kick_speed_sd: f32,
+    /// Standard deviation of the drive force, as a fraction, drawn once per decision cycle.
+    pub motor_force_sd: f32,
+    /// Standard deviation of the drive direction (degrees), drawn once per decision cycle.
+    pub motor_direction_sd_deg: f32,
+}
+
+impl Default for Noise {
+    fn default() -> Self {
+        Noise {
+            kick_direction_sd_deg: 4.0,
+            kick_speed_sd: 0.08,
+            motor_force_sd: 0.10,
+            motor_direction_sd_deg: 5.0,
+        }
+    }
+}
+
+impl Noise {
+    /// No noise at all: commands are executed exactly (the project's world before noise).
+    pub fn none() -> Noise {
+        Noise {
+            kick_direction_sd_deg: 0.0,
+            kick_speed_sd: 0.0,
+            motor_force_sd: 0.0,
+            motor_direction_sd_deg: 0.0,
+        }
+    }
+
+    /// `v` turned by `angle_sd_deg · z1` degrees and scaled by `1 + scale_sd · z2` (kept in
+    /// [0.5, 1.5]), for two standard normal draws `z1`, `z2`.
+    pub fn perturb(v: Vec2, angle_sd_deg: f32, scale_sd: f32, z1: f32, z2: f32) -> Vec2 {
+        let turned = Vec2::from_angle((angle_sd_deg * z1).to_radians()).rotate(v);
+        turned * (1.0 + scale_sd * z2).clamp(0.5, 1.5)
     }
 }
 
@@ -153,7 +208,10 @@ pub fn plan(
     let f_max = p.force_max_n;
     match level {
         Level::KickToGoal | Level::KickAway | Level::Pass => {
-            if kickable(inp, p) && dir.dot(inp.ball - inp.me) > 0.0 {
+            let on_heading = p.kick_max_off_heading_deg >= 180.0
+                || dir.dot(heading_vec(inp.heading))
+                    >= p.kick_max_off_heading_deg.to_radians().cos();
+            if kickable(inp, p) && dir.dot(inp.ball - inp.me) > 0.0 && on_heading {
                 let kick =
                     (may_kick && strength > 0.0).then(|| dir * strength * p.kick_speed_max_mps);
                 Command {

@@ -23,7 +23,10 @@ use std::f32::consts::FRAC_PI_4;
 
 use serde::{Deserialize, Serialize};
 
-use super::field::{LocalView, PotentialWeights, Potentials, ball_attraction, opponent_repulsion};
+use super::field::{
+    LocalView, PotentialWeights, Potentials, ball_attraction, nearest_opponent_repulsion,
+    opponent_repulsion,
+};
 use super::pitch::{Pitch, Team};
 
 /// Number of levels.
@@ -188,6 +191,26 @@ pub enum Condition {
     NearestToBall,
     /// RP_Q ≥ avoid threshold.
     OpponentVeryClose,
+    /// The robot keeps goal (see [`RuleConfig::keeper`]).
+    IsKeeper,
+    /// The robot does not keep goal.
+    NotKeeper,
+    /// Among itself and its visible teammates, leaving out the one that goes for the ball,
+    /// the robot is nearest the opponent goal (highest AR_G; ties to the lower shirt
+    /// number): the one support run at a time.
+    BestSupport,
+}
+
+/// What "opponents press" measures (the conditions `Pressed`, `NotPressed`,
+/// `OpponentVeryClose` and `TeammateLessPressed`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PressMeasure {
+    /// RP_Q summed over every visible opponent (five distant opponents read as one close
+    /// one).
+    Sum,
+    /// The largest single RP_Qi, the nearest opponent's: the paper's equation 1 lists RP_Qi
+    /// per opponent, so a threshold reads as one opponent's distance.
+    Nearest,
 }
 
 /// One rule of ε: if every condition holds, the robot takes `level`.
@@ -207,6 +230,15 @@ pub struct Rule {
 pub struct RuleConfig {
     /// Thresholds used by the conditions.
     pub thresholds: Thresholds,
+    /// What the press conditions measure.
+    pub press: PressMeasure,
+    /// Robot 1 of a team of four or more keeps goal: `IsKeeper` holds for it, and its home
+    /// (where Search takes it) is a guard spot on the line from its goal centre to the ball,
+    /// just off the goal line, instead of its formation spot.
+    pub keeper: bool,
+    /// Field players' homes shift along the pitch by this fraction of the ball's x (0: the
+    /// fixed formation), so Search keeps the team's shape around the ball.
+    pub home_follows_ball: f32,
     /// Ordered rules; the first match wins.
     pub rules: Vec<Rule>,
 }
@@ -223,6 +255,9 @@ impl Default for RuleConfig {
         };
         RuleConfig {
             thresholds: Thresholds::default(),
+            press: PressMeasure::Sum,
+            keeper: false,
+            home_follows_ball: 0.0,
             rules: vec![
                 rule(&[HasBall, NearGoal], Level::KickToGoal),
                 rule(&[HasBall, BallInDefensiveZone, Pressed], Level::KickAway),
@@ -247,37 +282,66 @@ pub struct RuleContext {
     pub ball_attack_x: f32,
     /// Whether the robot has the highest AR_B among itself and its visible teammates.
     pub nearest_to_ball: bool,
-    /// The least-pressed visible teammate: (shirt number, its RP_Q).
+    /// The least-pressed visible teammate: (shirt number, its press).
     pub free_teammate: Option<(u8, f32)>,
+    /// The robot's press: RP_Q or its nearest opponent's RP_Qi ([`PressMeasure`]).
+    pub press: f32,
+    /// Whether the robot keeps goal.
+    pub keeper: bool,
+    /// Whether the robot is its team's one support runner (see [`Condition::BestSupport`]).
+    pub best_support: bool,
 }
 
-/// Builds the [`RuleContext`] of a robot. Teammates' AR_B and RP_Q are computed from what
-/// this robot sees, with the same weights, so the comparison is like with like.
+/// Builds the [`RuleContext`] of a robot. Teammates' AR_B, AR_G and press are computed from
+/// what this robot sees, with the same weights, so the comparison is like with like.
 pub fn rule_context(
     view: &LocalView,
     potentials: &Potentials,
     pitch: &Pitch,
     w: &PotentialWeights,
+    press: PressMeasure,
 ) -> RuleContext {
     let team = view.team.unwrap_or(Team::Blue);
-    let mut nearest = true;
+    let press_at = |p| match press {
+        PressMeasure::Sum => opponent_repulsion(p, &view.opponents, w),
+        PressMeasure::Nearest => nearest_opponent_repulsion(p, &view.opponents, w),
+    };
+    // The robot that goes for the ball: the highest AR_B, ties to the lower shirt number.
+    let mut chaser = (view.number, potentials.ar_b);
     let mut free: Option<(u8, f32)> = None;
     for &(number, t) in &view.teammates {
         let ar = ball_attraction(t, view.ball, w);
-        if ar > potentials.ar_b || (ar == potentials.ar_b && number < view.number) {
-            nearest = false;
+        if ar > chaser.1 || (ar == chaser.1 && number < chaser.0) {
+            chaser = (number, ar);
         }
-        let press = opponent_repulsion(t, &view.opponents, w);
+        let p = press_at(t);
         // Strictly lower wins, so ties keep the lowest shirt number (teammates come sorted).
-        if free.is_none_or(|(_, p)| press < p) {
-            free = Some((number, press));
+        if free.is_none_or(|(_, q)| p < q) {
+            free = Some((number, p));
         }
     }
+    let nearest = chaser.0 == view.number;
+    // The support runner: nearest the opponent goal among the others.
+    let goal_attraction =
+        |p: bevy::math::Vec2| w.goal * 2.0 / p.distance(view.goal).max(w.min_distance_m);
+    let best_support = !nearest
+        && view.teammates.iter().all(|&(number, t)| {
+            let ar = goal_attraction(t);
+            number == chaser.0
+                || ar < potentials.ar_g
+                || (ar == potentials.ar_g && number > view.number)
+        });
     RuleContext {
         potentials: *potentials,
         ball_attack_x: pitch.attack_x(team, view.ball.x),
         nearest_to_ball: nearest,
         free_teammate: free,
+        press: match press {
+            PressMeasure::Sum => potentials.rp_q,
+            PressMeasure::Nearest => potentials.rp_q_max,
+        },
+        keeper: view.keeper,
+        best_support,
     }
 }
 
@@ -289,15 +353,18 @@ impl Condition {
             Condition::HasBall => p.ar_b >= th.possession_ar_b,
             Condition::NoBall => p.ar_b < th.possession_ar_b,
             Condition::NearGoal => p.ar_g >= th.shoot_ar_g,
-            Condition::Pressed => p.rp_q >= th.press_rp_q,
-            Condition::NotPressed => p.rp_q < th.press_rp_q,
+            Condition::Pressed => c.press >= th.press_rp_q,
+            Condition::NotPressed => c.press < th.press_rp_q,
             Condition::BallInDefensiveZone => c.ball_attack_x < -1.0 + 2.0 * th.defensive_zone,
             Condition::BallInAttackingHalf => c.ball_attack_x > 0.0,
             Condition::TeammateLessPressed => c
                 .free_teammate
-                .is_some_and(|(_, press)| press + th.pass_margin <= p.rp_q),
+                .is_some_and(|(_, press)| press + th.pass_margin <= c.press),
             Condition::NearestToBall => c.nearest_to_ball,
-            Condition::OpponentVeryClose => p.rp_q >= th.avoid_rp_q,
+            Condition::OpponentVeryClose => c.press >= th.avoid_rp_q,
+            Condition::IsKeeper => c.keeper,
+            Condition::NotKeeper => !c.keeper,
+            Condition::BestSupport => c.best_support,
         }
     }
 }
@@ -337,7 +404,10 @@ mod tests {
         };
         let w = PotentialWeights::default();
         let p = potentials(&view, &w);
-        select_level(&rule_context(&view, &p, &pitch, &w), &RuleConfig::default())
+        select_level(
+            &rule_context(&view, &p, &pitch, &w, PressMeasure::Sum),
+            &RuleConfig::default(),
+        )
     }
 
     fn v(x: f32, y: f32) -> Vec2 {

@@ -10,8 +10,9 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::action::RobotParams;
+use super::action::{Noise, RobotParams};
 use super::aspl::{LEVELS, RuleConfig};
+use super::attempts::MetricRules;
 use super::discretize::StateEncoding;
 use super::field::PotentialWeights;
 use super::pitch::{Pitch, PitchSize, Team};
@@ -138,6 +139,8 @@ pub struct SimConfig {
     pub view_range_m: Option<f32>,
     /// Robot and kick physics.
     pub robot: RobotParams,
+    /// The world's noise on kicks and motors.
+    pub noise: Noise,
     /// The coefficients of the potentials.
     pub potentials: PotentialWeights,
     /// The rule ε mapping potentials to a level.
@@ -148,6 +151,8 @@ pub struct SimConfig {
     pub learning: LearnConfig,
     /// Referee rules.
     pub referee: RefereeConfig,
+    /// What counts as a shot, a pass and a collision (Table 2).
+    pub metrics: MetricRules,
 }
 
 impl Default for TeamConfig {
@@ -178,11 +183,13 @@ impl Default for SimConfig {
             solver_iterations: 2,
             view_range_m: Some(1.0),
             robot: RobotParams::default(),
+            noise: Noise::default(),
             potentials: PotentialWeights::default(),
             rule: RuleConfig::default(),
             state: StateEncoding::default(),
             learning: LearnConfig::default(),
             referee: RefereeConfig::default(),
+            metrics: MetricRules::default(),
         }
     }
 }
@@ -373,8 +380,49 @@ impl SimConfig {
             false,
             false,
         )?;
+        check(
+            "robot.kick_max_off_heading_deg",
+            r.kick_max_off_heading_deg,
+            0.0,
+            180.0,
+            false,
+            false,
+        )?;
         positive("robot.turn_rate_max", r.turn_rate_max)?;
         non_negative("robot.ball_damping", r.ball_damping)?;
+        let n = &self.noise;
+        check(
+            "noise.kick_direction_sd_deg",
+            n.kick_direction_sd_deg,
+            0.0,
+            45.0,
+            false,
+            false,
+        )?;
+        check(
+            "noise.kick_speed_sd",
+            n.kick_speed_sd,
+            0.0,
+            0.5,
+            false,
+            false,
+        )?;
+        check(
+            "noise.motor_force_sd",
+            n.motor_force_sd,
+            0.0,
+            0.5,
+            false,
+            false,
+        )?;
+        check(
+            "noise.motor_direction_sd_deg",
+            n.motor_direction_sd_deg,
+            0.0,
+            45.0,
+            false,
+            false,
+        )?;
         let w = &self.potentials;
         non_negative("potentials.opponent", w.opponent)?;
         non_negative("potentials.teammate", w.teammate)?;
@@ -395,6 +443,14 @@ impl SimConfig {
             false,
         )?;
         non_negative("rule.thresholds.pass_margin", th.pass_margin)?;
+        check(
+            "rule.home_follows_ball",
+            self.rule.home_follows_ball,
+            0.0,
+            1.0,
+            false,
+            false,
+        )?;
         let s = &self.state;
         for (name, edges) in [
             ("state.ball_distance_edges_m", &s.ball_distance_edges_m),
@@ -480,6 +536,21 @@ impl SimConfig {
             false,
         )?;
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
+        let m = &self.metrics;
+        check("metrics.shot_zone", m.shot_zone, 0.0, 2.0, true, false)?;
+        positive("metrics.shot_window_s", m.shot_window_s)?;
+        positive("metrics.pass_window_s", m.pass_window_s)?;
+        non_negative("metrics.pass_min_m", m.pass_min_m)?;
+        check(
+            "metrics.pass_max_m",
+            m.pass_max_m,
+            m.pass_min_m,
+            100.0,
+            true,
+            false,
+        )?;
+        positive("metrics.pass_lane_m", m.pass_lane_m)?;
+        non_negative("metrics.collision_gap_s", m.collision_gap_s)?;
         Ok(())
     }
 }

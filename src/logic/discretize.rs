@@ -19,6 +19,7 @@ use std::f32::consts::{PI, TAU};
 
 use serde::{Deserialize, Serialize};
 
+use super::aspl::Level;
 use super::field::LocalView;
 use super::pitch::{Pitch, Team};
 
@@ -38,7 +39,30 @@ pub struct StateEncoding {
     pub pitch_bands: u32,
     /// Whether to include the "a visible teammate is nearer the ball" bit.
     pub teammate_nearer_bit: bool,
+    /// An ASPL robot's state keeps only the parts its level uses ([`LEVEL_PARTS`]).
+    pub per_level: bool,
 }
+
+/// Which parts of the state each level keeps with `per_level`, in index order: ball
+/// distance, ball bearing, nearest-opponent distance, its bearing, pitch band, teammate bit.
+pub const LEVEL_PARTS: [[bool; 6]; 8] = [
+    // 1 Kick-to-Goal: where the ball lies against the goal line, who is near, how far up.
+    [false, true, true, true, true, false],
+    // 2 Kick-Away: the same.
+    [false, true, true, true, true, false],
+    // 3 Dribble: the same.
+    [false, true, true, true, true, false],
+    // 4 Dash-to-Ball: how far and which way the ball is, how near an opponent is.
+    [true, true, true, false, false, false],
+    // 5 Avoid: the opponent's distance and bearing, and where on the pitch.
+    [false, false, true, true, true, false],
+    // 6 Dash-to-Goal: the ball's distance, the opponent's, and where on the pitch.
+    [true, false, true, false, true, false],
+    // 7 Search: the ball's distance, where on the pitch, whether a mate is nearer the ball.
+    [true, false, false, false, true, true],
+    // 8 Pass: the ball against the goal line and the opponent pressing.
+    [false, true, true, true, false, false],
+];
 
 impl Default for StateEncoding {
     fn default() -> Self {
@@ -49,6 +73,7 @@ impl Default for StateEncoding {
             opponent_bearing_sectors: 4,
             pitch_bands: 3,
             teammate_nearer_bit: true,
+            per_level: false,
         }
     }
 }
@@ -117,11 +142,27 @@ impl StateEncoding {
 
     /// The state index of `view`: the mixed-radix number of its parts.
     pub fn encode(&self, view: &LocalView, pitch: &Pitch) -> u32 {
-        let parts = self.parts(view, pitch);
-        let radices = self.radices();
+        self.index(self.parts(view, pitch))
+    }
+
+    /// The state index of an ASPL robot at `level`: [`Self::encode`], or with `per_level`
+    /// the index of the parts that level keeps.
+    pub fn encode_level(&self, view: &LocalView, pitch: &Pitch, level: Level) -> u32 {
+        let mut parts = self.parts(view, pitch);
+        if self.per_level {
+            for (p, keep) in parts.iter_mut().zip(LEVEL_PARTS[level.index()]) {
+                if !keep {
+                    *p = 0;
+                }
+            }
+        }
+        self.index(parts)
+    }
+
+    fn index(&self, parts: [u32; 6]) -> u32 {
         parts
             .iter()
-            .zip(radices.iter())
+            .zip(self.radices().iter())
             .fold(0u32, |acc, (&p, &r)| acc * r + p)
     }
 }
@@ -178,6 +219,39 @@ mod tests {
             };
             assert!(enc.encode(&v, &pitch) < n);
         }
+    }
+
+    #[test]
+    fn per_level_states_keep_only_their_parts() {
+        let pitch = Pitch::from_size(PitchSize::Middle, 5);
+        let full = StateEncoding::default();
+        let compact = StateEncoding {
+            per_level: true,
+            ..full.clone()
+        };
+        let mut v = view();
+        v.opponents = vec![Vec2::new(0.0, 0.1)];
+        for level in Level::ALL {
+            assert_eq!(
+                full.encode_level(&v, &pitch, level),
+                full.encode(&v, &pitch)
+            );
+        }
+        // Search keeps the ball distance (bin 2), the band (1) and the teammate bit (0).
+        let radices = full.radices();
+        let want = ((2 * radices[1] * radices[2] * radices[3]) * radices[4] + 1) * radices[5];
+        assert_eq!(compact.encode_level(&v, &pitch, Level::Search), want);
+        // Moving the opponent changes Avoid's state but not Search's.
+        let mut w = v.clone();
+        w.opponents = vec![Vec2::new(0.3, 0.0)];
+        assert_eq!(
+            compact.encode_level(&v, &pitch, Level::Search),
+            compact.encode_level(&w, &pitch, Level::Search)
+        );
+        assert_ne!(
+            compact.encode_level(&v, &pitch, Level::AvoidOpponent),
+            compact.encode_level(&w, &pitch, Level::AvoidOpponent)
+        );
     }
 
     #[test]

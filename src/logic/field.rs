@@ -66,8 +66,11 @@ pub struct LocalView {
     pub goal: Vec2,
     /// Centre of the own goal mouth.
     pub own_goal: Vec2,
-    /// The robot's home position in the formation.
+    /// The robot's home position in the formation (for a keeper: its guard spot).
     pub home: Vec2,
+    /// Whether the robot keeps goal (robot 1 of a team of 4 or more, when the rule has a
+    /// keeper).
+    pub keeper: bool,
     /// Q_i: visible opponents.
     pub opponents: Vec<Vec2>,
     /// T_j: visible teammates, with their shirt numbers.
@@ -79,6 +82,8 @@ pub struct LocalView {
 pub struct Potentials {
     /// RP_Q, summed over visible opponents.
     pub rp_q: f32,
+    /// The largest single RP_Qi: the repulsion of the nearest visible opponent.
+    pub rp_q_max: f32,
     /// RP_T, summed over visible teammates.
     pub rp_t: f32,
     /// AR_B.
@@ -125,6 +130,15 @@ pub fn opponent_repulsion(p: Vec2, opponents: &[Vec2], w: &PotentialWeights) -> 
         .sum()
 }
 
+/// The largest single repulsion `w_Q / |p − Q_i|` among `opponents` at `p`: how much the
+/// nearest opponent presses there (0 with none).
+pub fn nearest_opponent_repulsion(p: Vec2, opponents: &[Vec2], w: &PotentialWeights) -> f32 {
+    opponents
+        .iter()
+        .map(|q| w.opponent / p.distance(*q).max(w.min_distance_m))
+        .fold(0.0, f32::max)
+}
+
 /// Computes the four potentials of the learner of `view` (SPEC section 2).
 pub fn potentials(view: &LocalView, w: &PotentialWeights) -> Potentials {
     let min = w.min_distance_m;
@@ -133,6 +147,7 @@ pub fn potentials(view: &LocalView, w: &PotentialWeights) -> Potentials {
         // Repulsion points away from the opponent: the unit vector from Q to P.
         let (m, dir) = term(*q, view.me, w.opponent, min);
         out.rp_q += m;
+        out.rp_q_max = out.rp_q_max.max(m);
         out.v_rp_q += m * dir;
     }
     for (_, t) in &view.teammates {
@@ -173,6 +188,7 @@ mod tests {
         let p = potentials(&view(), &PotentialWeights::default());
         // RP_Q = 1/0.25 + 1/0.5 = 6; escape vector = 4·(0,-1) + 2·(1,0).
         assert!(close(p.rp_q, 6.0));
+        assert!(close(p.rp_q_max, 4.0), "the nearest opponent alone");
         assert!(close(p.v_rp_q.x, 2.0) && close(p.v_rp_q.y, -4.0));
         // RP_T = 0.5/0.5 = 1, pushing towards +y.
         assert!(close(p.rp_t, 1.0));
@@ -221,5 +237,9 @@ mod tests {
         let p = potentials(&v, &w);
         assert!(close(ball_attraction(v.me, v.ball, &w), p.ar_b));
         assert!(close(opponent_repulsion(v.me, &v.opponents, &w), p.rp_q));
+        assert!(close(
+            nearest_opponent_repulsion(v.me, &v.opponents, &w),
+            p.rp_q_max
+        ));
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod action;
 pub mod aspl;
+pub mod attempts;
 pub mod config;
 pub mod discretize;
 pub mod field;

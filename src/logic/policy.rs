@@ -11,7 +11,7 @@ use thiserror::Error;
 use super::aspl::{ALL_ACTIONS, LEVELS, NEUTRAL_ACTION, SUBSPACE};
 use super::config::TeamKind;
 use super::discretize::StateEncoding;
-use super::qlearning::QTable;
+use super::qlearning::{LearnConfig, QTable};
 
 /// The `format` field of every policy file.
 pub const POLICY_FORMAT: &str = "aspl-soccer-policy";
@@ -23,8 +23,11 @@ pub const POLICY_VERSION: u32 = 1;
 pub struct TeamPolicy {
     /// `Aspl` or `Q`.
     pub kind: TeamKind,
-    /// ASPL: one per robot (index = shirt number − 1). Q: exactly one, shared.
+    /// ASPL: one per robot (index = shirt number − 1), or one for the team
+    /// ([`super::qlearning::AsplTable`]). Q: exactly one, shared.
     pub tables: Vec<QTable>,
+    /// Robots of the team (ASPL; 0 for pure Q, whose table fits any team size).
+    pub team_size: usize,
     /// States of the encoding the tables were built for.
     pub states: usize,
     /// Games this policy has been trained for (carried across loads).
@@ -33,28 +36,41 @@ pub struct TeamPolicy {
 
 impl TeamPolicy {
     /// Fresh tables for a learning team of `team_size` robots, or `None` for a kind that
-    /// does not learn. ASPL rows start with `neutral_prior` on the neutral action.
+    /// does not learn. ASPL rows start with `learning.neutral_prior` on the neutral action;
+    /// `learning.aspl_table` says whether each robot has its own table.
     pub fn new(
         kind: TeamKind,
         team_size: usize,
         states: usize,
-        neutral_prior: f32,
+        learning: &LearnConfig,
     ) -> Option<TeamPolicy> {
+        let prior = learning.neutral_prior;
         let tables = match kind {
-            TeamKind::Aspl => (0..team_size)
-                .map(|_| {
-                    QTable::with_prior(states * LEVELS, SUBSPACE, NEUTRAL_ACTION, neutral_prior)
-                })
-                .collect(),
+            TeamKind::Aspl => {
+                let n = if learning.aspl_table.is_shared() {
+                    1
+                } else {
+                    team_size
+                };
+                (0..n)
+                    .map(|_| QTable::with_prior(states * LEVELS, SUBSPACE, NEUTRAL_ACTION, prior))
+                    .collect()
+            }
             TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],
             _ => return None,
         };
         Some(TeamPolicy {
             kind,
             tables,
+            team_size: if kind == TeamKind::Aspl { team_size } else { 0 },
             states,
             games_trained: 0,
         })
+    }
+
+    /// Whether the team's robots share one table.
+    pub fn shared(&self) -> bool {
+        self.kind == TeamKind::Q || self.tables.len() == 1 && self.team_size > 1
     }
 
     /// Rows per state: 8 for ASPL (one per level), 1 for pure Q.
@@ -74,7 +90,7 @@ impl TeamPolicy {
 
     /// The table robot `number` (1-based) reads and writes.
     pub fn table_for(&self, number: u8) -> usize {
-        if self.kind == TeamKind::Aspl {
+        if self.tables.len() > 1 {
             number as usize - 1
         } else {
             0
@@ -87,11 +103,8 @@ impl TeamPolicy {
             format: POLICY_FORMAT.to_string(),
             version: POLICY_VERSION,
             kind: self.kind,
-            team_size: if self.kind == TeamKind::Aspl {
-                self.tables.len()
-            } else {
-                0
-            },
+            team_size: self.team_size,
+            shared_table: self.kind == TeamKind::Aspl && self.shared(),
             states: self.states,
             rows_per_state: self.rows_per_state(),
             actions: self.tables.first().map_or(0, QTable::width),
@@ -111,14 +124,15 @@ impl TeamPolicy {
     }
 
     /// Parses a policy file and checks it against what the config expects: the team kind,
-    /// its size (ASPL only: one table per robot) and the state encoding. Rows the file does
-    /// not hold start from `neutral_prior`, as in [`TeamPolicy::new`].
+    /// its size (ASPL only: one table per robot, or one shared), and the state encoding.
+    /// Rows the file does not hold start from `learning.neutral_prior`, as in
+    /// [`TeamPolicy::new`].
     pub fn from_json(
         text: &str,
         kind: TeamKind,
         team_size: usize,
         encoding: &StateEncoding,
-        neutral_prior: f32,
+        learning: &LearnConfig,
     ) -> Result<TeamPolicy, PolicyError> {
         let probe: serde_json::Value =
             serde_json::from_str(text).map_err(|e| PolicyError::NotJson(e.to_string()))?;
@@ -150,6 +164,21 @@ impl TeamPolicy {
                 team_size.to_string(),
             ));
         }
+        let shared = learning.aspl_table.is_shared() && team_size > 1;
+        if kind == TeamKind::Aspl && file.shared_table != shared {
+            let name = |s: bool| {
+                if s {
+                    "one shared table"
+                } else {
+                    "a table per robot"
+                }
+            };
+            return Err(mismatch(
+                "the ASPL team's tables",
+                name(file.shared_table).into(),
+                name(shared).into(),
+            ));
+        }
         if file.encoding != *encoding {
             return Err(mismatch(
                 "state encoding",
@@ -157,7 +186,7 @@ impl TeamPolicy {
                 format!("{encoding:?}"),
             ));
         }
-        let mut policy = TeamPolicy::new(kind, team_size, encoding.states(), neutral_prior)
+        let mut policy = TeamPolicy::new(kind, team_size, encoding.states(), learning)
             .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
         let expected = (
             policy.rows_per_state(),
@@ -218,6 +247,9 @@ struct PolicyFile {
     version: u32,
     kind: TeamKind,
     team_size: usize,
+    /// ASPL: one table shared by the team (absent in files made before the option: false).
+    #[serde(default)]
+    shared_table: bool,
     states: usize,
     rows_per_state: usize,
     actions: usize,
@@ -260,9 +292,16 @@ pub enum PolicyError {
 mod tests {
     use super::*;
 
+    fn learn() -> LearnConfig {
+        LearnConfig {
+            neutral_prior: 0.0,
+            ..LearnConfig::default()
+        }
+    }
+
     fn trained(kind: TeamKind, size: usize) -> TeamPolicy {
         let enc = StateEncoding::default();
-        let mut p = TeamPolicy::new(kind, size, enc.states(), 0.0).unwrap();
+        let mut p = TeamPolicy::new(kind, size, enc.states(), &learn()).unwrap();
         p.tables[0].update(17, 3, 0.625, 1.0);
         p.tables.last_mut().unwrap().update(2, 1, -0.1, 1.0);
         p.games_trained = 40;
@@ -274,7 +313,7 @@ mod tests {
         let enc = StateEncoding::default();
         for (kind, size) in [(TeamKind::Aspl, 3), (TeamKind::Q, 5)] {
             let p = trained(kind, size);
-            let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc, 0.0).unwrap();
+            let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc, &learn()).unwrap();
             assert_eq!(back, p);
         }
     }
@@ -285,29 +324,29 @@ mod tests {
         let json = trained(TeamKind::Aspl, 3).to_json(&enc);
         let cut = &json[..json.len() / 2];
         assert!(matches!(
-            TeamPolicy::from_json(cut, TeamKind::Aspl, 3, &enc, 0.0),
+            TeamPolicy::from_json(cut, TeamKind::Aspl, 3, &enc, &learn()),
             Err(PolicyError::NotJson(_))
         ));
         assert_eq!(
-            TeamPolicy::from_json("{\"hello\": 1}", TeamKind::Aspl, 3, &enc, 0.0),
+            TeamPolicy::from_json("{\"hello\": 1}", TeamKind::Aspl, 3, &enc, &learn()),
             Err(PolicyError::Foreign)
         );
-        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc, 0.0).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 5, &enc, &learn()).unwrap_err();
         assert!(
             e.to_string().contains("team size is 3 in the file but 5"),
             "{e}"
         );
-        let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc, 0.0).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Q, 3, &enc, &learn()).unwrap_err();
         assert!(e.to_string().contains("team kind"), "{e}");
         let other = StateEncoding {
             pitch_bands: 4,
             ..StateEncoding::default()
         };
-        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 3, &other, 0.0).unwrap_err();
+        let e = TeamPolicy::from_json(&json, TeamKind::Aspl, 3, &other, &learn()).unwrap_err();
         assert!(e.to_string().contains("state encoding"), "{e}");
         let v2 = json.replace("\"version\":1", "\"version\":2");
         assert_eq!(
-            TeamPolicy::from_json(&v2, TeamKind::Aspl, 3, &enc, 0.0),
+            TeamPolicy::from_json(&v2, TeamKind::Aspl, 3, &enc, &learn()),
             Err(PolicyError::Version(2))
         );
     }

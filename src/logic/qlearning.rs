@@ -31,6 +31,27 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
+/// Whose experience an ASPL team's tables hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AsplTable {
+    /// One table per robot, updated only from that robot's own history while it learns
+    /// (SPEC section 5).
+    PerRobot,
+    /// One table for the team, read by every robot and updated from the learning robot's
+    /// history only.
+    Shared,
+    /// One table for the team, updated from every robot's history: the learner explores
+    /// (Boltzmann), its teammates play greedily, and all of their trials feed the table.
+    SharedAllHistories,
+}
+
+impl AsplTable {
+    /// Whether the team shares one table.
+    pub fn is_shared(self) -> bool {
+        self != AsplTable::PerRobot
+    }
+}
+
 /// The learning hyper-parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -65,6 +86,8 @@ pub struct LearnConfig {
     /// stays the same (1: a new choice every cycle, as in the paper). Each choice is one
     /// history entry.
     pub hold_cycles: u32,
+    /// Whose experience an ASPL team's tables hold.
+    pub aspl_table: AsplTable,
 }
 
 impl Default for LearnConfig {
@@ -81,6 +104,7 @@ impl Default for LearnConfig {
             neutral_prior: 0.1,
             fresh_v: false,
             hold_cycles: 1,
+            aspl_table: AsplTable::PerRobot,
         }
     }
 }

@@ -5,15 +5,17 @@
 
 use bevy::prelude::*;
 use bevy_rapier2d::prelude::*;
+use rand::RngExt;
+use rand_distr::StandardNormal;
 
-use super::referee::register_touch;
 use super::sensing::pose;
 use super::{
-    Ball, BallTracker, ChosenAction, GameStats, HumanCommand, MatchConfig, MatchPitch, MatchState,
-    PendingKick, PotentialField, Robot, SimSystems, StepEvents,
+    Ball, ChosenAction, HumanCommand, KickEvent, MatchConfig, MatchPitch, MatchState,
+    PotentialField, Robot, RobotRng, SimSystems, StepEvents,
 };
-use crate::logic::action::{ActionInput, Command, heading_vec, kickable, plan};
+use crate::logic::action::{ActionInput, Command, Noise, heading_vec, kickable, plan};
 use crate::logic::aspl::Level;
+use crate::logic::attempts::KickClass;
 use crate::logic::config::TeamKind;
 use crate::logic::pitch::RobotId;
 
@@ -27,8 +29,6 @@ fn apply_actions(
     pitch: Res<MatchPitch>,
     state: Res<MatchState>,
     mut events: ResMut<StepEvents>,
-    mut tracker: ResMut<BallTracker>,
-    mut stats: ResMut<GameStats>,
     mut ball: Single<(&Transform, &mut Velocity), With<Ball>>,
     mut robots: Query<
         (
@@ -39,6 +39,7 @@ fn apply_actions(
             &mut ChosenAction,
             &mut ExternalForce,
             &mut Velocity,
+            &mut RobotRng,
         ),
         Without<Ball>,
     >,
@@ -47,7 +48,7 @@ fn apply_actions(
     // Receivers' positions are only read by a pass, so the snapshot is only taken when one
     // may be played this step (this system runs at every physics step).
     positions.clear();
-    let pass_possible = robots.iter().any(|(.., chosen, _, _)| {
+    let pass_possible = robots.iter().any(|(.., chosen, _, _, _)| {
         chosen.level == Level::Pass && (state.decision_step || !chosen.kicked)
     });
     if pass_possible {
@@ -59,8 +60,9 @@ fn apply_actions(
     }
     let ball_pos = ball.0.translation.truncate();
     let p = &config.robot;
+    let noise = &config.noise;
     let cycle_s = config.steps_per_cycle as f32 * config.dt();
-    for (robot, t, field, human, mut chosen, mut force, mut vel) in &mut robots {
+    for (robot, t, field, human, mut chosen, mut force, mut vel, mut rng) in &mut robots {
         // Between cycle starts only a possible kick is left to decide.
         let may_kick_now = !chosen.kicked && (chosen.level.is_kick() || human.kick);
         if !state.decision_step && !may_kick_now {
@@ -86,7 +88,7 @@ fn apply_actions(
         };
         let human_driven = config.team(id.team).kind == TeamKind::Human
             && (human.drive != Vec2::ZERO || human.kick);
-        let cmd = if human_driven {
+        let mut cmd = if human_driven {
             let kick = (human.kick && !chosen.kicked && kickable(&inp, p))
                 .then(|| heading_vec(heading) * p.kick_speed_max_mps);
             Command {
@@ -97,34 +99,41 @@ fn apply_actions(
             plan(chosen.level, chosen.action, &inp, p, !chosen.kicked)
         };
         if let Some(v) = cmd.kick {
+            let v = if noise.kick_direction_sd_deg > 0.0 || noise.kick_speed_sd > 0.0 {
+                let (z1, z2): (f32, f32) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
+                Noise::perturb(v, noise.kick_direction_sd_deg, noise.kick_speed_sd, z1, z2)
+            } else {
+                v
+            };
             ball.1.linear = v;
             chosen.kicked = true;
-            events.kicks.push((id, chosen.level, v));
-            register_touch(
-                &mut tracker,
-                &mut stats,
-                id,
-                state.step,
-                config.steps_per_cycle,
-            );
-            let team = &mut stats.teams[id.team.index()];
-            match chosen.level {
-                Level::KickToGoal => team.shots += 1,
-                Level::Pass => team.passes += 1,
-                _ => {}
-            }
-            if matches!(chosen.level, Level::KickToGoal | Level::Pass) {
-                tracker.pending = Some(PendingKick {
-                    by: id,
-                    pass: chosen.level == Level::Pass,
-                    step: state.step,
-                });
-            }
+            // Shot, pass or neither is the referee's call, once it sees the step's contacts.
+            events.kicks.push(KickEvent {
+                by: id,
+                level: chosen.level,
+                from: ball_pos,
+                velocity: v,
+                class: KickClass::Other,
+            });
         }
         // Writing rapier's inputs costs a sync per body, so motor commands change only when
         // a cycle begins.
         if !state.decision_step {
             continue;
+        }
+        // Motor spread, once per cycle: a human's own commands are executed as given.
+        if !human_driven
+            && cmd.drive != Vec2::ZERO
+            && (noise.motor_direction_sd_deg > 0.0 || noise.motor_force_sd > 0.0)
+        {
+            let (z1, z2): (f32, f32) = (rng.sample(StandardNormal), rng.sample(StandardNormal));
+            cmd.drive = Noise::perturb(
+                cmd.drive,
+                noise.motor_direction_sd_deg,
+                noise.motor_force_sd,
+                z1,
+                z2,
+            );
         }
         if force.force != cmd.drive {
             force.force = cmd.drive;

@@ -14,7 +14,7 @@ use crate::logic::aspl::{
 use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
 use crate::logic::qlearning::{
-    History, HistoryEntry, QTable, beta_at, boltzmann_sample, greedy_tried,
+    AsplTable, History, HistoryEntry, QTable, beta_at, boltzmann_sample, greedy_tried,
 };
 use rand::rngs::ChaCha8Rng;
 
@@ -36,6 +36,7 @@ fn choose_in_row(
     table: &QTable,
     row: usize,
     learning: bool,
+    record_greedy: bool,
     beta: f32,
     pessimism: f32,
     default: Option<usize>,
@@ -44,7 +45,15 @@ fn choose_in_row(
     history: &mut History,
 ) -> Option<usize> {
     if !learning {
-        return greedy_tried(table.row(row), table.counts(row), default, pessimism);
+        let a = greedy_tried(table.row(row), table.counts(row), default, pessimism);
+        if record_greedy && let Some(u) = a {
+            history.push(HistoryEntry {
+                row: row as u32,
+                action: u as u16,
+                v: table.max(row),
+            });
+        }
+        return a;
     }
     let u = boltzmann_sample(table.row(row), beta, rng.random::<f32>(), weights);
     history.push(HistoryEntry {
@@ -63,7 +72,7 @@ fn update_potentials(
     for (p, mut field) in &mut robots {
         let pot = potentials(p, &config.potentials);
         field.potentials = pot;
-        field.context = rule_context(p, &pot, &pitch, &config.potentials);
+        field.context = rule_context(p, &pot, &pitch, &config.potentials, config.rule.press);
     }
 }
 
@@ -103,11 +112,16 @@ fn choose_actions(
         control.total_games,
     );
     let pessimism = config.learning.greedy_pessimism;
+    let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
         let team = robot.id.team;
-        let s = config.state.encode(perception, &pitch);
-        // A learner's choice stands for up to `hold_cycles` cycles while its level does.
         let kind = config.team(team).kind;
+        let s = if kind == TeamKind::Aspl {
+            config.state.encode_level(perception, &pitch, level.0)
+        } else {
+            config.state.encode(perception, &pitch)
+        };
+        // A learner's choice stands for up to `hold_cycles` cycles while its level does.
         if kind.learns()
             && chosen.held + 1 < config.learning.hold_cycles
             && (kind == TeamKind::Q || chosen.level == level.0)
@@ -132,6 +146,7 @@ fn choose_actions(
                     table,
                     row,
                     learning,
+                    all_histories && control.learning[team.index()],
                     beta,
                     pessimism,
                     Some(NEUTRAL_ACTION),
@@ -150,6 +165,7 @@ fn choose_actions(
                     table,
                     s as usize,
                     learning,
+                    false,
                     beta,
                     pessimism,
                     None,

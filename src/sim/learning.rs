@@ -7,8 +7,9 @@ use super::{
     GameLog, GameReport, GameStats, LearnControl, Learner, MatchConfig, MatchState, Policies,
     Robot, SimSystems, StepEvents,
 };
+use crate::logic::config::TeamKind;
 use crate::logic::pitch::RobotId;
-use crate::logic::qlearning::backup;
+use crate::logic::qlearning::{AsplTable, backup};
 
 pub(super) fn plugin(app: &mut App) {
     // The game is logged after the last backup, so its report counts the final states.
@@ -30,6 +31,7 @@ fn learn_at_trial_end(
 ) {
     let Some(end) = events.trial_end else { return };
     let l = &config.learning;
+    let all_histories = l.aspl_table == AsplTable::SharedAllHistories;
     // Pure-Q robots share one table, so the order of their backups matters: canonical.
     order.clear();
     order.extend(robots.iter().map(|(e, r, _)| (r.id, e)));
@@ -38,7 +40,9 @@ fn learn_at_trial_end(
         let Ok((_, _, mut learner)) = robots.get_mut(entity) else {
             continue;
         };
-        if learner.learning
+        let feeds =
+            learner.learning || (all_histories && config.team(id.team).kind == TeamKind::Aspl);
+        if feeds
             && control.learning[id.team.index()]
             && let Some(policy) = policies.0[id.team.index()].as_mut()
         {

@@ -11,6 +11,7 @@ use super::{
     Ball, BallTracker, ChosenAction, GameStats, LearnControl, Learner, MatchConfig, MatchPitch,
     MatchState, Robot, SimControl, SimSystems, StepEvents, TrialEnd,
 };
+use crate::logic::attempts::{Outcome, classify_kick};
 use crate::logic::config::TeamKind;
 use crate::logic::pitch::RobotId;
 
@@ -26,10 +27,22 @@ pub(super) fn plugin(app: &mut App) {
     );
 }
 
-/// Records that robot `id` touched the ball at `step`, resolving an open shot or pass: any
-/// other robot's touch ends it (a pass succeeds if that robot is a teammate); the kicker's
-/// own touch ends it once a cycle has passed since the kick.
-pub(super) fn register_touch(
+/// Adds the outcome of a resolved attempt to its team's counters.
+fn count(stats: &mut GameStats, outcome: Option<Outcome>) {
+    let Some(o) = outcome else { return };
+    let t = &mut stats.teams[o.team.index()];
+    if o.pass {
+        t.passes += 1;
+        t.passes_completed += u32::from(o.success);
+    } else {
+        t.shots += 1;
+        t.shots_scored += u32::from(o.success);
+    }
+}
+
+/// Records that robot `id` touched the ball at `step`, which may resolve the attempt in
+/// flight.
+fn register_touch(
     tracker: &mut BallTracker,
     stats: &mut GameStats,
     id: RobotId,
@@ -37,17 +50,15 @@ pub(super) fn register_touch(
     steps_per_cycle: u32,
 ) {
     tracker.cycles_untouched = 0;
-    if let Some(p) = tracker.pending {
-        if id != p.by {
-            if p.pass && id.team == p.by.team {
-                stats.teams[p.by.team.index()].passes_completed += 1;
-            }
-            tracker.pending = None;
-        } else if step > p.step + u64::from(steps_per_cycle) {
-            tracker.pending = None;
-        }
-    }
+    let outcome = tracker.attempts.touch(id, step, steps_per_cycle);
+    count(stats, outcome);
     tracker.last_touch = Some(id);
+}
+
+/// The referee re-placed the ball: the attempt in flight fails.
+fn interrupt(tracker: &mut BallTracker, stats: &mut GameStats) {
+    let outcome = tracker.attempts.interrupt();
+    count(stats, outcome);
 }
 
 /// Which robots learn in game `game` (SPEC 6): an ASPL team's robots take turns, one per
@@ -130,12 +141,12 @@ fn apply_control(
             *chosen = ChosenAction::default();
         }
         place_ball(&mut ball, Vec2::ZERO);
-        tracker.pending = None;
+        interrupt(&mut tracker, &mut stats);
         tracker.cycles_untouched = 0;
     }
     if let Some(at) = control.place_ball.take() {
         place_ball(&mut ball, at);
-        tracker.pending = None;
+        interrupt(&mut tracker, &mut stats);
         tracker.cycles_untouched = 0;
     }
     state.decision_step = state.step.is_multiple_of(u64::from(config.steps_per_cycle));
@@ -149,6 +160,7 @@ fn place_ball(ball: &mut (Mut<Transform>, Mut<Velocity>), at: Vec2) {
 
 fn read_contacts(
     config: Res<MatchConfig>,
+    pitch: Res<MatchPitch>,
     state: Res<MatchState>,
     mut contacts: ResMut<Messages<CollisionEvent>>,
     mut tracker: ResMut<BallTracker>,
@@ -156,34 +168,65 @@ fn read_contacts(
     mut events: ResMut<StepEvents>,
     robots: Query<(&Robot, &Transform)>,
     balls: Query<(), With<Ball>>,
+    mut mates: Local<Vec<(u8, Vec2)>>,
 ) {
+    let spc = config.steps_per_cycle;
+    // This step's kicks came before its physics, so before its contacts. A kick is a touch
+    // and may open a shot or a pass, told apart by the kick's line and the kicker's mates.
+    for kick in events.kicks.iter_mut() {
+        mates.clear();
+        mates.extend(
+            robots
+                .iter()
+                .filter(|(r, _)| r.id.team == kick.by.team && r.id != kick.by)
+                .map(|(r, t)| (r.id.number, t.translation.truncate())),
+        );
+        mates.sort_by_key(|(n, _)| *n);
+        kick.class = classify_kick(
+            kick.by.team,
+            kick.from,
+            kick.velocity,
+            &mates,
+            &pitch,
+            config.robot.ball_damping,
+            &config.metrics,
+        );
+        stats.teams[kick.by.team.index()].kicks += 1;
+        tracker.cycles_untouched = 0;
+        tracker.last_touch = Some(kick.by);
+        let outcome = tracker.attempts.kick(kick.by, kick.class, state.step, spc);
+        count(&mut stats, outcome);
+    }
+    let gap_steps = (config.metrics.collision_gap_s * config.physics_hz).round() as u64;
     // Drained here rather than read: the headless loop never runs Bevy's message update, and
     // the contacts of a step are only ever needed in that step.
     for ev in contacts.drain() {
-        let CollisionEvent::Started(a, b, _) = ev else {
-            continue;
+        let (a, b, started) = match ev {
+            CollisionEvent::Started(a, b, _) => (a, b, true),
+            CollisionEvent::Stopped(a, b, _) => (a, b, false),
         };
         match (robots.get(a), robots.get(b)) {
             (Ok((ra, ta)), Ok((rb, tb))) => {
-                stats.collisions_all += 1;
-                if ra.id.team == rb.id.team {
-                    stats.teams[ra.id.team.index()].collisions_own += 1;
+                if !started {
+                    tracker.contacts.stopped(ra.id, rb.id, state.step);
+                } else if tracker
+                    .contacts
+                    .started(ra.id, rb.id, state.step, gap_steps)
+                {
+                    stats.collisions_all += 1;
+                    if ra.id.team == rb.id.team {
+                        stats.teams[ra.id.team.index()].collisions_own += 1;
+                    }
+                    events
+                        .collisions
+                        .push((ta.translation.truncate() + tb.translation.truncate()) / 2.0);
                 }
-                events
-                    .collisions
-                    .push((ta.translation.truncate() + tb.translation.truncate()) / 2.0);
             }
             // A robot and the ball, in either order.
             (Ok((r, _)), Err(_)) | (Err(_), Ok((r, _)))
-                if balls.contains(a) || balls.contains(b) =>
+                if started && (balls.contains(a) || balls.contains(b)) =>
             {
-                register_touch(
-                    &mut tracker,
-                    &mut stats,
-                    r.id,
-                    state.step,
-                    config.steps_per_cycle,
-                );
+                register_touch(&mut tracker, &mut stats, r.id, state.step, spc);
             }
             _ => {}
         }
@@ -206,12 +249,8 @@ fn call_the_game(
         state.score[scorer.index()] += 1;
         state.trials += 1;
         stats.teams[scorer.index()].goals += 1;
-        if let Some(p) = tracker.pending.take()
-            && !p.pass
-            && p.by.team == scorer
-        {
-            stats.teams[scorer.index()].shots_scored += 1;
-        }
+        let outcome = tracker.attempts.goal(scorer);
+        count(&mut stats, outcome);
         events.trial_end = Some(TrialEnd {
             scorer: Some(scorer),
         });
@@ -220,8 +259,12 @@ fn call_the_game(
     } else if pitch.is_escaped(at) {
         let spot = nearest_free_ball_spot(&pitch.free_ball_spots(), at);
         place_ball(&mut ball, spot);
-        tracker.pending = None;
+        interrupt(&mut tracker, &mut stats);
     }
+    let outcome = tracker
+        .attempts
+        .tick(state.step, config.physics_hz, &config.metrics);
+    count(&mut stats, outcome);
     state.step += 1;
     if !state.step.is_multiple_of(u64::from(config.steps_per_cycle)) {
         return;
@@ -239,11 +282,13 @@ fn call_the_game(
     if tracker.cycles_untouched >= config.stuck_ball_cycles() && events.trial_end.is_none() {
         let spot = nearest_free_ball_spot(&pitch.free_ball_spots(), at);
         place_ball(&mut ball, spot);
-        tracker.pending = None;
+        interrupt(&mut tracker, &mut stats);
         tracker.cycles_untouched = 0;
     }
     if state.cycle >= config.cycles_per_game {
         state.game_over = true;
+        // The game's counters are final: what is still in flight failed.
+        interrupt(&mut tracker, &mut stats);
         if events.trial_end.is_none() {
             state.trials += 1;
             events.trial_end = Some(TrialEnd { scorer: None });
@@ -263,7 +308,6 @@ fn nearest_free_ball_spot(spots: &[Vec2; 4], at: Vec2) -> Vec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::logic::pitch::Team;
 
     #[test]
     fn aspl_robots_learn_one_at_a_time_round_robin() {
@@ -279,41 +323,5 @@ mod tests {
         assert_eq!(learners(60), vec![1]);
         assert!(learns_in_game(TeamKind::Q, 4, 5, 7, 20));
         assert!(!learns_in_game(TeamKind::Random, 1, 5, 0, 20));
-    }
-
-    #[test]
-    fn pass_resolves_at_the_next_toucher() {
-        let mut tr = BallTracker::default();
-        let mut st = GameStats::default();
-        let a = RobotId {
-            team: Team::Blue,
-            number: 1,
-        };
-        let b = RobotId {
-            team: Team::Blue,
-            number: 2,
-        };
-        let c = RobotId {
-            team: Team::Yellow,
-            number: 1,
-        };
-        tr.pending = Some(super::super::PendingKick {
-            by: a,
-            pass: true,
-            step: 10,
-        });
-        register_touch(&mut tr, &mut st, a, 12, 6); // the kicker still in contact: ignored
-        assert!(tr.pending.is_some());
-        register_touch(&mut tr, &mut st, b, 30, 6);
-        assert_eq!(st.teams[0].passes_completed, 1);
-        assert!(tr.pending.is_none());
-        tr.pending = Some(super::super::PendingKick {
-            by: a,
-            pass: true,
-            step: 40,
-        });
-        register_touch(&mut tr, &mut st, c, 50, 6);
-        assert_eq!(st.teams[0].passes_completed, 1);
-        assert!(tr.pending.is_none());
     }
 }

@@ -19,6 +19,18 @@ pub fn pose(t: &Transform) -> (Vec2, f32) {
     (t.translation.truncate(), 2.0 * q.z.atan2(q.w))
 }
 
+/// The keeper's spot: on the line from its goal centre towards the ball, 30 % of the goal
+/// width out, so it stands between the ball and the goal.
+fn guard_spot(pitch: &crate::logic::pitch::Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
+    let out = Vec2::new(-own_goal.x.signum(), 0.0);
+    let mut dir = (ball - own_goal).normalize_or(out);
+    // A ball level with or behind the goal line: stay in front of the goal.
+    if dir.dot(out) < 0.3 {
+        dir = Vec2::new(out.x * 0.3, dir.y.signum() * (1.0f32 - 0.09).sqrt());
+    }
+    own_goal + dir * (0.3 * pitch.goal_width_m)
+}
+
 fn update_perception(
     config: Res<MatchConfig>,
     pitch: Res<MatchPitch>,
@@ -36,6 +48,7 @@ fn update_perception(
     snapshot.sort_by_key(|(id, _)| *id);
     let ball = ball.translation.truncate();
     let range2 = config.view_range_m.map(|r| r * r);
+    let rule = &config.rule;
     for (robot, t, mut p) in &mut robots {
         let id = robot.id;
         let (me, heading) = pose(t);
@@ -47,7 +60,16 @@ fn update_perception(
         view.ball = ball;
         view.goal = pitch.opponent_goal(id.team);
         view.own_goal = pitch.own_goal(id.team);
-        view.home = robot.home;
+        view.keeper = rule.keeper && id.number == 1 && config.team(id.team).size >= 4;
+        view.home = if view.keeper {
+            guard_spot(&pitch, view.own_goal, ball)
+        } else if rule.home_follows_ball != 0.0 {
+            let limit = pitch.half_length() - 0.1;
+            let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);
+            Vec2::new(x, robot.home.y)
+        } else {
+            robot.home
+        };
         view.opponents.clear();
         view.teammates.clear();
         for &(other, pos) in snapshot.iter() {

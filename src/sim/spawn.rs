@@ -25,7 +25,7 @@ pub(super) fn plugin(app: &mut App) {
             team.kind,
             team.size,
             config.state.states(),
-            config.learning.neutral_prior,
+            &config.learning,
         )
     });
     app.insert_resource(MatchPitch(pitch))

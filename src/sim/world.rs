@@ -6,6 +6,7 @@ use rand::rngs::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::logic::aspl::{LEVELS, Level, NEUTRAL_ACTION, RuleContext};
+use crate::logic::attempts::{AttemptTracker, ContactEpisodes, KickClass};
 use crate::logic::config::SimConfig;
 use crate::logic::field::{LocalView, Potentials};
 use crate::logic::pitch::{Pitch, RobotId, Team};
@@ -199,33 +200,40 @@ impl TrialEnd {
 pub struct StepEvents {
     /// A trial ended in this step.
     pub trial_end: Option<TrialEnd>,
-    /// Robots that kicked in this step, and where to.
-    pub kicks: Vec<(RobotId, Level, Vec2)>,
-    /// Where robot-robot collisions began in this step.
+    /// The kicks of this step.
+    pub kicks: Vec<KickEvent>,
+    /// Where own- or cross-team collision episodes began in this step.
     pub collisions: Vec<Vec2>,
 }
 
-/// A kick whose outcome is not known yet.
+/// One kick: who, at which level, from where, and what the referee made of it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PendingKick {
+pub struct KickEvent {
     /// The kicker.
     pub by: RobotId,
-    /// A shot (level 1) or a pass (level 8).
-    pub pass: bool,
-    /// The step of the kick.
-    pub step: u64,
+    /// The level whose action kicked.
+    pub level: Level,
+    /// The ball's position at the kick.
+    pub from: Vec2,
+    /// The ball's new velocity (m/s).
+    pub velocity: Vec2,
+    /// Shot, pass or neither, by the kick's geometry (set by the referee after the step's
+    /// physics; [`KickClass::Other`] until then).
+    pub class: KickClass,
 }
 
-/// The referee's memory of the ball: who touched it last, since when, and an open shot or
-/// pass.
+/// The referee's memory of the ball and the robots: who touched the ball last, since when,
+/// the shot or pass in flight, and which robots are in contact.
 #[derive(Resource, Clone, Debug, Default)]
 pub struct BallTracker {
     /// The last robot to touch the ball.
     pub last_touch: Option<RobotId>,
     /// Decision cycles since any robot touched the ball.
     pub cycles_untouched: u32,
-    /// The shot or pass in flight.
-    pub pending: Option<PendingKick>,
+    /// The shot or pass in flight (Table 2's attempts).
+    pub attempts: AttemptTracker,
+    /// Robot-robot contact episodes.
+    pub contacts: ContactEpisodes,
 }
 
 /// Counters of one team in one game (or summed over many).
@@ -233,15 +241,18 @@ pub struct BallTracker {
 pub struct TeamStats {
     /// Goals scored.
     pub goals: u32,
-    /// Shots: kicks of level 1 (a pure-Q kick at goal is a level-1 action too).
+    /// Kicks of any kind.
+    pub kicks: u32,
+    /// Shots (Table 2): kicks from the shooting zone at the goal mouth, fast enough to reach
+    /// the line, one per possession ([`crate::logic::attempts`]).
     pub shots: u32,
-    /// Shots that scored before another robot touched the ball.
+    /// Shots that scored within the shot window with no opponent touch.
     pub shots_scored: u32,
-    /// Passes: kicks of level 8.
+    /// Passes (Table 2): kicks along a line near a teammate 0.25 to 1.5 m away.
     pub passes: u32,
-    /// Passes whose next toucher was a teammate.
+    /// Passes whose receiver was the next to touch the ball, within the pass window.
     pub passes_completed: u32,
-    /// New contacts between two robots of this team.
+    /// Contact episodes between two robots of this team.
     pub collisions_own: u32,
     /// Decisions taken at each level (index = level number − 1).
     pub levels: [u64; LEVELS],
@@ -251,6 +262,7 @@ impl TeamStats {
     /// Adds `other` into `self`.
     pub fn add(&mut self, other: &TeamStats) {
         self.goals += other.goals;
+        self.kicks += other.kicks;
         self.shots += other.shots;
         self.shots_scored += other.shots_scored;
         self.passes += other.passes;
@@ -267,7 +279,7 @@ impl TeamStats {
 pub struct GameStats {
     /// Per team, indexed by [`Team::index`].
     pub teams: [TeamStats; 2],
-    /// New robot-robot contacts, both teams and across teams.
+    /// Robot-robot contact episodes, both teams and across teams.
     pub collisions_all: u32,
 }
 

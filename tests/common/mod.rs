@@ -2,7 +2,7 @@
 #![allow(dead_code, reason = "each test file uses a different subset")]
 
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
-use aspl_soccer::run::RunOptions;
+use aspl_soccer::run::{EvalOptions, RunOptions};
 use std::path::PathBuf;
 
 /// A config of `size` a side with the given kinds and short games.
@@ -30,5 +30,6 @@ pub fn options(config: SimConfig, games: u32, out: PathBuf) -> RunOptions {
         load: [None, None],
         learn: true,
         progress: false,
+        eval: EvalOptions::off(),
     }
 }
