@@ -88,6 +88,12 @@ pub struct LearnConfig {
     pub hold_cycles: u32,
     /// Whose experience an ASPL team's tables hold.
     pub aspl_table: AsplTable,
+    /// Update each (row, action) at most once per backup, at its earliest entry in the
+    /// history (first-visit Monte Carlo), instead of at every entry. A robot that holds one
+    /// state and action for many cycles otherwise makes dozens of updates from one trial's
+    /// single outcome, so with a constant α an entry's value is little more than the outcome
+    /// of the last trial that touched it.
+    pub first_visit: bool,
 }
 
 impl Default for LearnConfig {
@@ -105,6 +111,7 @@ impl Default for LearnConfig {
             fresh_v: false,
             hold_cycles: 1,
             aspl_table: AsplTable::PerRobot,
+            first_visit: false,
         }
     }
 }
@@ -293,23 +300,29 @@ impl History {
 /// (the paper's reading): the reward then reaches back through the whole list in one trial,
 /// and a small λ estimates the value of acting greedily rather than of the exploration that
 /// produced the list.
-pub fn backup(
-    table: &mut QTable,
-    history: &History,
-    reward: f32,
-    alpha: f32,
-    gamma: f32,
-    lambda: f32,
-    fresh_v: bool,
-) {
+///
+/// With `first_visit`, the targets are the same, but each (row, action) is updated only at
+/// its earliest entry in the list: one sample per entry per trial.
+pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnConfig) {
+    let (alpha, gamma, lambda) = (cfg.alpha, cfg.gamma, cfg.lambda);
     let mut target = reward;
     let mut next_v = 0.0;
+    let n = history.len();
     for (k, e) in history.entries().rev().enumerate() {
         if k > 0 {
             target = gamma * (lambda * target + (1.0 - lambda) * next_v);
         }
-        table.update(e.row as usize, e.action as usize, target, alpha);
-        next_v = if fresh_v {
+        // Entry index from the oldest: an earlier entry with the same row and action takes
+        // this trial's one update instead.
+        let first = !cfg.first_visit
+            || !history
+                .entries()
+                .take(n - 1 - k)
+                .any(|o| o.row == e.row && o.action == e.action);
+        if first {
+            table.update(e.row as usize, e.action as usize, target, alpha);
+        }
+        next_v = if cfg.fresh_v {
             table.max(e.row as usize)
         } else {
             e.v
@@ -406,6 +419,17 @@ mod tests {
         (a - b).abs() < 1e-6
     }
 
+    /// The learning config of a backup.
+    fn cfg(alpha: f32, gamma: f32, lambda: f32, fresh_v: bool) -> LearnConfig {
+        LearnConfig {
+            alpha,
+            gamma,
+            lambda,
+            fresh_v,
+            ..LearnConfig::default()
+        }
+    }
+
     /// A history of `(row, action, v)` entries, oldest first.
     fn history(entries: &[(u32, u16, f32)]) -> History {
         let mut h = History::new(100);
@@ -421,7 +445,7 @@ mod tests {
         let mut t = QTable::new(4, 3);
         let h = history(&[(0, 0, 0.5), (1, 2, 0.2), (2, 1, -0.4), (3, 0, 0.1)]);
         let (gamma, lambda) = (0.9, 0.8);
-        backup(&mut t, &h, 1.0, 1.0, gamma, lambda, false);
+        backup(&mut t, &h, 1.0, &cfg(1.0, gamma, lambda, false));
         // t3: Q_new = R = 1.
         // t2: 0.9 (0.8·1 + 0.2·v(t3)=0.1)        = 0.9 · 0.82  = 0.738
         // t1: 0.9 (0.8·0.738 + 0.2·v(t2)=-0.4)   = 0.9 · 0.5104 = 0.45936
@@ -434,15 +458,15 @@ mod tests {
         // With alpha 0.25: the first update takes the return (step 1/1), the second averages
         // (step 1/2), from the fifth on the step is alpha.
         let mut t2 = QTable::new(4, 3);
-        backup(&mut t2, &h, 1.0, 0.25, gamma, lambda, false);
+        backup(&mut t2, &h, 1.0, &cfg(0.25, gamma, lambda, false));
         assert!(close(t2.row(3)[0], 1.0));
-        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda, false);
+        backup(&mut t2, &h, -1.0, &cfg(0.25, gamma, lambda, false));
         assert!(close(t2.row(3)[0], 0.0));
         for _ in 0..2 {
-            backup(&mut t2, &h, 1.0, 0.25, gamma, lambda, false);
+            backup(&mut t2, &h, 1.0, &cfg(0.25, gamma, lambda, false));
         }
         assert!(close(t2.row(3)[0], 0.5), "mean of +1, -1, +1, +1");
-        backup(&mut t2, &h, -1.0, 0.25, gamma, lambda, false);
+        backup(&mut t2, &h, -1.0, &cfg(0.25, gamma, lambda, false));
         assert!(
             close(t2.row(3)[0], 0.125),
             "fifth update: 0.5 + 0.25 (-1 - 0.5)"
@@ -458,18 +482,38 @@ mod tests {
         // that update (fresh) or the stale stored v = 0.
         let h = history(&[(0, 0, 0.0), (0, 1, 0.0)]);
         let mut stale = QTable::new(1, 2);
-        backup(&mut stale, &h, 1.0, 1.0, 0.5, 0.0, false);
+        backup(&mut stale, &h, 1.0, &cfg(1.0, 0.5, 0.0, false));
         assert!(close(stale.row(0)[0], 0.0));
         let mut fresh = QTable::new(1, 2);
-        backup(&mut fresh, &h, 1.0, 1.0, 0.5, 0.0, true);
+        backup(&mut fresh, &h, 1.0, &cfg(1.0, 0.5, 0.0, true));
         assert!(close(fresh.row(0)[0], 0.5), "0.5 · max(row) = 0.5 · 1");
+    }
+
+    #[test]
+    fn first_visit_updates_each_entry_once_at_its_earliest_visit() {
+        // Row 0 action 0 three times (oldest first), then row 1.
+        let h = history(&[(0, 0, 0.0), (0, 0, 0.0), (0, 0, 0.0), (1, 0, 0.0)]);
+        let every = cfg(0.5, 0.5, 1.0, false);
+        let first = LearnConfig {
+            first_visit: true,
+            ..every.clone()
+        };
+        let mut a = QTable::new(2, 1);
+        backup(&mut a, &h, 1.0, &every);
+        assert_eq!(a.counts(0)[0], 3);
+        let mut b = QTable::new(2, 1);
+        backup(&mut b, &h, 1.0, &first);
+        assert_eq!(b.counts(0)[0], 1);
+        // Its one update takes the oldest entry's target: 1 · 0.5³.
+        assert!(close(b.row(0)[0], 0.125));
+        assert!(close(b.row(1)[0], 1.0));
     }
 
     #[test]
     fn negative_reward_propagates_back() {
         let mut t = QTable::new(2, 1);
         let h = history(&[(0, 0, 0.0), (1, 0, 0.0)]);
-        backup(&mut t, &h, -1.0, 1.0, 0.5, 1.0, false);
+        backup(&mut t, &h, -1.0, &cfg(1.0, 0.5, 1.0, false));
         assert!(close(t.row(1)[0], -1.0));
         assert!(close(t.row(0)[0], -0.5));
     }

@@ -51,10 +51,7 @@ fn learn_at_trial_end(
                 &mut policy.tables[t],
                 &learner.history,
                 end.reward(id.team),
-                l.alpha,
-                l.gamma,
-                l.lambda,
-                l.fresh_v,
+                l,
             );
         }
         learner.history.clear();
