@@ -531,7 +531,6 @@ fn play(
         bar.inc(1);
         on_game();
     }
-    drop(checkpoint);
     bar.finish_and_clear();
     let wall_seconds = start.elapsed().as_secs_f64();
     let policies = app.world().resource::<Policies>().0.clone();

@@ -2,13 +2,14 @@
 //! their columns, the intervals, resuming, sharding and merging, determinism under
 //! parallelism, and clear errors for bad input.
 
+use std::collections::HashMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use aspl_soccer::experiment::merge::merge;
 use aspl_soccer::experiment::stats::t_975;
-use aspl_soccer::experiment::{ExperimentOptions, Manifest, Shard, experiment};
+use aspl_soccer::experiment::{ExperimentOptions, Manifest, Shard, Variant, experiment};
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
 use aspl_soccer::run::EvalOptions;
 
@@ -175,24 +176,36 @@ fn tiny_experiment_end_to_end() {
             "seeds",
             "mean",
             "ci_low",
-            "ci_high"
+            "ci_high",
+            "source"
         ]
     );
-    let firsts: Vec<(&str, &str, &str)> = rows
+    let firsts: Vec<(&str, &str, &str, &str)> = rows
         .iter()
-        .map(|r| (r[0].as_str(), r[1].as_str(), r[2].as_str()))
+        .map(|r| (r[0].as_str(), r[1].as_str(), r[2].as_str(), r[7].as_str()))
         .collect();
     assert_eq!(
         firsts,
         [
-            ("shooting_success", "aspl", "82"),
-            ("shooting_success", "q", "63"),
-            ("passing_success", "aspl", "53"),
-            ("passing_success", "q", "26"),
-            ("collisions", "aspl", "16"),
-            ("collisions", "q", "33")
+            ("shooting_success", "aspl", "82", "training"),
+            ("shooting_success", "q", "63", "training"),
+            ("passing_success", "aspl", "53", "training"),
+            ("passing_success", "q", "26", "training"),
+            ("collisions", "aspl", "16", "training"),
+            ("collisions", "q", "33", "training"),
+            ("collisions_per_minute", "aspl", "", "training"),
+            ("collisions_per_minute", "q", "", "training")
         ]
     );
+    // Without checkpoint evaluation there is no learning gain and no arms table (one arm).
+    for f in [
+        "learning_gain.csv",
+        "gain.csv",
+        "arms.csv",
+        "plots/gain-size-01.png",
+    ] {
+        assert!(!out.join(f).exists(), "{f} written without evaluation");
+    }
     let (header, rows) = csv_rows(out.join("games_to_max.csv"));
     assert_eq!(
         header[..4],
@@ -204,10 +217,13 @@ fn tiny_experiment_end_to_end() {
         "The paper's claims",
         "![1 v 1](plots/goals-size-01.png)",
         "Table 2",
+        "**Fallback:** this experiment has no frozen checkpoint evaluation",
+        "does not fall",
         "## Time",
     ] {
         assert!(md.contains(needle), "report.md lacks {needle}");
     }
+    assert!(!md.contains("## Learning gain") && !md.contains("## Arms"));
 
     // Started again: everything is finished, nothing is played or rewritten.
     let before = run_results(&out);
@@ -252,6 +268,340 @@ fn tiny_experiment_end_to_end() {
     assert_eq!(
         strip(run_results(&merged), &merged),
         strip(run_results(&out), &out)
+    );
+}
+
+/// 1 v 1 and 5 v 5, 2 seeds, 2 training games of 100 cycles, the frozen tables evaluated
+/// after every game in 2 games of 100 cycles against scripted and untrained aspl, and a
+/// variant arm `fast` (another learning rate).
+fn eval_manifest() -> Manifest {
+    let config = SimConfig {
+        cycles_per_game: 100,
+        ..SimConfig::default()
+    };
+    let mut fast = config.clone();
+    fast.learning.alpha = 0.9;
+    Manifest::new(
+        &config,
+        &[5, 1],
+        2,
+        2,
+        1,
+        [TeamKind::Aspl, TeamKind::Q],
+        EvalOptions {
+            every: 1,
+            games: 2,
+            cycles: 100,
+            ..EvalOptions::default()
+        },
+        vec![Variant {
+            name: "fast".into(),
+            config: fast,
+        }],
+    )
+    .unwrap()
+}
+
+/// A CSV file as maps from column name to cell.
+fn csv_maps(p: impl AsRef<Path>) -> Vec<HashMap<String, String>> {
+    let (header, rows) = csv_rows(p);
+    rows.into_iter()
+        .map(|r| header.iter().cloned().zip(r).collect())
+        .collect()
+}
+
+/// Mean, and the interval when there are two or more values, by hand.
+fn mean_and_ci(xs: &[f64]) -> (f64, Option<(f64, f64)>) {
+    let n = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / n;
+    if xs.len() < 2 {
+        return (mean, None);
+    }
+    let sd = (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let h = t_975(xs.len() - 1).unwrap() * sd / n.sqrt();
+    (mean, Some((mean - h, mean + h)))
+}
+
+/// Checks the cells `mean`, `low`, `high` of `row` (3 decimals) against `xs`.
+fn assert_cells(row: &HashMap<String, String>, cols: [&str; 3], xs: &[f64]) {
+    let cell = |c: &str| row[c].clone();
+    if xs.is_empty() {
+        assert!(cols.iter().all(|c| cell(c).is_empty()), "{row:?}");
+        return;
+    }
+    let (mean, ci) = mean_and_ci(xs);
+    let num = |c: &str| -> f64 { cell(c).parse().unwrap_or_else(|_| panic!("{c} in {row:?}")) };
+    assert!(
+        (num(cols[0]) - mean).abs() < 1e-3,
+        "{cols:?} {row:?} vs {xs:?}"
+    );
+    match ci {
+        Some((lo, hi)) => {
+            assert!((num(cols[1]) - lo).abs() < 1e-3, "{row:?} vs {xs:?}");
+            assert!((num(cols[2]) - hi).abs() < 1e-3, "{row:?} vs {xs:?}");
+        }
+        None => assert!(cell(cols[1]).is_empty() && cell(cols[2]).is_empty()),
+    }
+}
+
+/// The `eval.csv` row of the match-up's algorithm `alg` (0 aspl, 1 q) in run `run` (its
+/// folder under `runs/`, seed index `seed`) against `opponent` after `at` games.
+fn eval_row(
+    out: &Path,
+    run: &str,
+    seed: u32,
+    alg: usize,
+    opponent: &str,
+    at: u32,
+) -> HashMap<String, String> {
+    let side = if seed % 2 == 1 { 1 - alg } else { alg };
+    let team = ["blue", "yellow"][side];
+    let kind = ["aspl", "q"][alg];
+    let rows: Vec<_> = csv_maps(out.join("runs").join(run).join("eval.csv"))
+        .into_iter()
+        .filter(|r| {
+            r["team"] == team && r["opponent"] == opponent && r["games_trained"] == at.to_string()
+        })
+        .collect();
+    assert_eq!(rows.len(), 1, "{run} {team} vs {opponent} at {at}");
+    assert_eq!(rows[0]["kind"], kind);
+    rows[0].clone()
+}
+
+fn num(row: &HashMap<String, String>, col: &str) -> f64 {
+    row[col].parse().unwrap()
+}
+
+#[test]
+fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exp");
+    let opts = ExperimentOptions {
+        manifest: eval_manifest(),
+        out: out.clone(),
+        jobs: 2,
+        shard: None,
+        progress: false,
+    };
+    let o = experiment(&opts).unwrap();
+    assert_eq!(o.ran, 8, "2 arms × 2 sizes × 2 seeds");
+    for f in [
+        "learning_gain.csv",
+        "gain.csv",
+        "arms.csv",
+        "table2.csv",
+        "curves.csv",
+        "games_to_max.csv",
+        "report.md",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    for stem in [
+        "gain-size-01",
+        "gain-size-05",
+        "gain-fast-size-05",
+        "goals-size-05",
+        "goals-fast-size-01",
+        "table2",
+    ] {
+        let png = fs::read(out.join(format!("plots/{stem}.png"))).unwrap();
+        assert!(
+            png.starts_with(b"\x89PNG") && png.len() > 2000,
+            "{stem}.png"
+        );
+        let svg = read(out.join(format!("plots/{stem}.svg")));
+        assert!(svg.starts_with("<svg") && svg.len() > 2000, "{stem}.svg");
+    }
+    let run = |arm: &str, n: usize, seed: u32| match arm {
+        "base" => format!("size-{n:02}-seed-{seed}"),
+        a => format!("{a}/size-{n:02}-seed-{seed}"),
+    };
+    let algs = ["aspl", "q"];
+
+    // learning_gain.csv: every checkpoint's mean and interval over the runs' own rows.
+    let lg = csv_maps(out.join("learning_gain.csv"));
+    assert_eq!(
+        lg.len(),
+        2 * 2 * 2 * 2 * 3,
+        "arms × sizes × algorithms × opponents × checkpoints"
+    );
+    for row in &lg {
+        let alg = algs.iter().position(|a| *a == row["algorithm"]).unwrap();
+        let n: usize = row["team_size"].parse().unwrap();
+        let at: u32 = row["games_trained"].parse().unwrap();
+        let xs: Vec<f64> = (0..2)
+            .map(|k| {
+                num(
+                    &eval_row(&out, &run(&row["arm"], n, k), k, alg, &row["opponent"], at),
+                    "goal_diff_per_game",
+                )
+            })
+            .collect();
+        assert_eq!(row["seeds"], "2");
+        assert_cells(row, ["goal_diff_mean", "ci_low", "ci_high"], &xs);
+    }
+
+    // gain.csv: the per-seed difference between the last checkpoint and game 0.
+    let gains = csv_maps(out.join("gain.csv"));
+    assert_eq!(gains.len(), 16);
+    for row in &gains {
+        let alg = algs.iter().position(|a| *a == row["algorithm"]).unwrap();
+        let n: usize = row["team_size"].parse().unwrap();
+        let d = |k: u32, at: u32| {
+            num(
+                &eval_row(&out, &run(&row["arm"], n, k), k, alg, &row["opponent"], at),
+                "goal_diff_per_game",
+            )
+        };
+        assert_cells(
+            row,
+            ["initial_mean", "initial_ci_low", "initial_ci_high"],
+            &[d(0, 0), d(1, 0)],
+        );
+        assert_cells(
+            row,
+            ["final_mean", "final_ci_low", "final_ci_high"],
+            &[d(0, 2), d(1, 2)],
+        );
+        let g = [d(0, 2) - d(0, 0), d(1, 2) - d(1, 0)];
+        assert_cells(row, ["gain_mean", "gain_ci_low", "gain_ci_high"], &g);
+        let (mean, ci) = mean_and_ci(&g);
+        let want = if ci.is_some_and(|(lo, _)| lo > 0.0) {
+            "reproduced"
+        } else if mean > 0.0 {
+            "direction_only"
+        } else {
+            "not_reproduced"
+        };
+        assert_eq!(row["verdict"], want, "{row:?}");
+    }
+
+    // Table 2 from the frozen teams after all games against scripted, by hand.
+    let t2 = csv_maps(out.join("table2.csv"));
+    assert_eq!(t2.len(), 8);
+    for row in &t2 {
+        assert_eq!(row["source"], "eval");
+        let alg = algs.iter().position(|a| *a == row["algorithm"]).unwrap();
+        let xs: Vec<f64> = (0..2)
+            .filter_map(|k| {
+                let e = eval_row(&out, &run("base", 5, k), k, alg, "scripted", 2);
+                let c = |col: &str| num(&e, col);
+                let per100 = |a: f64, b: f64| (b > 0.0).then(|| 100.0 * a / b);
+                match row["metric"].as_str() {
+                    "shooting_success" => per100(c("shots_scored"), c("shots")),
+                    "passing_success" => per100(c("passes_completed"), c("passes")),
+                    "collisions" => per100(c("collisions_own"), c("shots") + c("passes")),
+                    "collisions_per_minute" => Some(c("collisions_own") / (c("cycles") / 600.0)),
+                    m => panic!("unknown metric {m}"),
+                }
+            })
+            .collect();
+        assert_eq!(row["seeds"], xs.len().to_string(), "{row:?}");
+        assert_cells(row, ["mean", "ci_low", "ci_high"], &xs);
+    }
+
+    // arms.csv: ASPL's final frozen difference vs scripted, the arm minus the base per seed.
+    let arms = csv_maps(out.join("arms.csv"));
+    let names: Vec<(&str, &str)> = arms
+        .iter()
+        .map(|r| (r["arm"].as_str(), r["team_size"].as_str()))
+        .collect();
+    assert_eq!(
+        names,
+        [("base", "1"), ("fast", "1"), ("base", "5"), ("fast", "5")]
+    );
+    for row in &arms {
+        let n: usize = row["team_size"].parse().unwrap();
+        let fin = |arm: &str, k: u32, alg: usize, opp: &str| {
+            num(
+                &eval_row(&out, &run(arm, n, k), k, alg, opp, 2),
+                "goal_diff_per_game",
+            )
+        };
+        let arm = row["arm"].as_str();
+        let cols = |p: &str| ["mean", "ci_low", "ci_high"].map(|c| format!("{p}_{c}"));
+        let check = |p: &str, xs: &[f64]| {
+            let c = cols(p);
+            assert_cells(row, [&c[0], &c[1], &c[2]], xs);
+        };
+        check(
+            "aspl_final_vs_scripted",
+            &[fin(arm, 0, 0, "scripted"), fin(arm, 1, 0, "scripted")],
+        );
+        check(
+            "aspl_final_vs_aspl",
+            &[fin(arm, 0, 0, "aspl"), fin(arm, 1, 0, "aspl")],
+        );
+        check(
+            "q_final_vs_scripted",
+            &[fin(arm, 0, 1, "scripted"), fin(arm, 1, 1, "scripted")],
+        );
+        if arm == "base" {
+            assert_eq!(row["verdict"], "");
+            assert_eq!(row["aspl_final_vs_scripted_minus_base_mean"], "");
+            continue;
+        }
+        let d = [0, 1].map(|k| fin(arm, k, 0, "scripted") - fin("base", k, 0, "scripted"));
+        check("aspl_final_vs_scripted_minus_base", &d);
+        let (_, ci) = mean_and_ci(&d);
+        let want = match ci {
+            Some((lo, _)) if lo > 0.0 => "better",
+            Some((_, hi)) if hi < 0.0 => "worse",
+            _ => "no_clear_difference",
+        };
+        assert_eq!(row["verdict"], want);
+    }
+
+    let md = read(out.join("report.md"));
+    for needle in [
+        "## The paper's claims",
+        "## The project's learning targets",
+        "5 v 5: ASPL's learning gain vs scripted is positive",
+        "1 v 1: pure Q's learning gain vs untrained Q + ASPL is positive",
+        "5 v 5: after training, ASPL's frozen goal difference vs scripted beats pure Q's",
+        "1 v 1: ASPL's training curve does not fall",
+        "## Learning gain (frozen checkpoint evaluation)",
+        "![5 v 5: frozen goal difference](plots/gain-size-05.png)",
+        "Measured on the frozen, greedy teams after all 2 training games against the common opponent scripted",
+        "| collisions per minute |",
+        "## Arms",
+        "| `fast` |",
+        "plots/goals-fast-size-05.png",
+    ] {
+        assert!(md.contains(needle), "report.md lacks {needle}:\n{md}");
+    }
+    assert!(!md.contains("Fallback"));
+
+    // The same runs give the same files, and `report` rewrites them byte for byte.
+    let files = [
+        "learning_gain.csv",
+        "gain.csv",
+        "arms.csv",
+        "table2.csv",
+        "curves.csv",
+    ];
+    let before: Vec<Vec<u8>> = files
+        .iter()
+        .map(|f| fs::read(out.join(f)).unwrap())
+        .collect();
+    aspl_soccer::experiment::report::write_report(&out).unwrap();
+    let after: Vec<Vec<u8>> = files
+        .iter()
+        .map(|f| fs::read(out.join(f)).unwrap())
+        .collect();
+    assert_eq!(before, after);
+
+    // A damaged eval.csv is an error naming it.
+    let bad = out.join("runs/fast/size-05-seed-1/eval.csv");
+    let text = read(&bad);
+    let kept: Vec<&str> = text.lines().filter(|l| !l.starts_with("2,")).collect();
+    fs::write(&bad, kept.join("\n")).unwrap();
+    let e = aspl_soccer::experiment::report::write_report(&out)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("fast/size-05-seed-1/eval.csv") && e.contains("after 2 games"),
+        "{e}"
     );
 }
 

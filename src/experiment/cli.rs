@@ -235,7 +235,7 @@ impl ReportArgs {
 
 fn print_report(r: &Report, dir: &std::path::Path) {
     for c in &r.claims {
-        println!("{}: {} -> {}", c.claim, c.measured, c.verdict.label());
+        println!("{}: {} -> {}", c.claim, c.measured, c.verdict_label());
     }
     println!("report: {}", dir.join("report.md").display());
 }

@@ -47,6 +47,8 @@ pub struct Band {
     pub name: String,
     /// Colour index into [`COLORS`].
     pub color: usize,
+    /// A dashed line (to tell apart two curves of one colour).
+    pub dashed: bool,
     /// `(x, mean, interval)` per point.
     pub points: Vec<(f64, f64, Option<(f64, f64)>)>,
 }
@@ -110,7 +112,18 @@ fn render(
     })
 }
 
-/// Curves with shaded confidence bands (the paper's figures 4 to 6): x from 0 to `x_max`.
+/// The y axis of a band plot: its range, the decimals of its labels, and whether a line
+/// marks y = 0.
+#[derive(Clone, Copy, Debug)]
+struct YAxis {
+    min: f64,
+    max: f64,
+    digits: usize,
+    zero_line: bool,
+}
+
+/// Curves with shaded confidence bands (the paper's figures 4 to 6): x from 0 to `x_max`,
+/// y from 0.
 pub fn bands(
     title: &str,
     x_desc: &str,
@@ -124,9 +137,54 @@ pub fn bands(
         .map(|&(_, m, ci)| ci.map_or(m, |(_, hi)| hi.max(m)))
         .fold(1.0_f64, f64::max)
         * 1.1;
+    let y = YAxis {
+        min: 0.0,
+        max: y_max,
+        digits: 0,
+        zero_line: false,
+    };
     render(
-        |root| draw_bands(root, title, x_desc, y_desc, x_max, y_max, series),
-        |root| draw_bands(root, title, x_desc, y_desc, x_max, y_max, series),
+        |root| draw_bands(root, title, x_desc, y_desc, x_max, y, series),
+        |root| draw_bands(root, title, x_desc, y_desc, x_max, y, series),
+    )
+}
+
+/// Like [`bands`], for a quantity that can be negative (a goal difference): the y range
+/// holds every band and 0, which a line marks, with labels to one or two decimals when
+/// the range is small.
+pub fn signed_bands(
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    x_max: f64,
+    series: &[Band],
+) -> Result<Rendered, ExperimentError> {
+    let (mut lo, mut hi) = (0.0_f64, 0.0_f64);
+    for &(_, m, ci) in series.iter().flat_map(|s| s.points.iter()) {
+        let (a, b) = ci.unwrap_or((m, m));
+        lo = lo.min(a.min(m));
+        hi = hi.max(b.max(m));
+    }
+    if hi - lo < 1e-9 {
+        (lo, hi) = (-1.0, 1.0);
+    }
+    let pad = 0.08 * (hi - lo);
+    let span = hi - lo;
+    let y = YAxis {
+        min: lo - pad,
+        max: hi + pad,
+        digits: if span < 1.0 {
+            2
+        } else if span < 10.0 {
+            1
+        } else {
+            0
+        },
+        zero_line: true,
+    };
+    render(
+        |root| draw_bands(root, title, x_desc, y_desc, x_max, y, series),
+        |root| draw_bands(root, title, x_desc, y_desc, x_max, y, series),
     )
 }
 
@@ -136,7 +194,7 @@ fn draw_bands<DB: DrawingBackend>(
     x_desc: &str,
     y_desc: &str,
     x_max: f64,
-    y_max: f64,
+    y: YAxis,
     series: &[Band],
 ) -> Result<(), String> {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
@@ -146,18 +204,27 @@ fn draw_bands<DB: DrawingBackend>(
         .margin(16)
         .x_label_area_size(44)
         .y_label_area_size(60)
-        .build_cartesian_2d(0.0..x_max, 0.0..y_max)
+        .build_cartesian_2d(0.0..x_max, y.min..y.max)
         .map_err(e)?;
+    let digits = y.digits;
     chart
         .configure_mesh()
         .x_label_formatter(&|x| format!("{x:.0}"))
-        .y_label_formatter(&|y| format!("{y:.0}"))
+        .y_label_formatter(&|v| format!("{v:.digits$}"))
         .x_desc(x_desc)
         .y_desc(y_desc)
         .label_style(("sans-serif", 15))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(e)?;
+    if y.zero_line {
+        chart
+            .draw_series(LineSeries::new(
+                [(0.0, 0.0), (x_max, 0.0)],
+                BLACK.mix(0.5).stroke_width(1),
+            ))
+            .map_err(e)?;
+    }
     for s in series {
         let color = COLORS[s.color % COLORS.len()];
         let upper: Vec<(f64, f64)> = s
@@ -170,22 +237,30 @@ fn draw_bands<DB: DrawingBackend>(
                 .points
                 .iter()
                 .rev()
-                .filter_map(|&(x, _, ci)| ci.map(|(lo, _)| (x, lo.max(0.0))));
+                .filter_map(|&(x, _, ci)| ci.map(|(lo, _)| (x, lo.max(y.min))));
             let outline: Vec<(f64, f64)> = upper.iter().copied().chain(lower).collect();
             chart
                 .draw_series(std::iter::once(Polygon::new(outline, color.mix(0.18))))
                 .map_err(e)?;
         }
-        chart
-            .draw_series(LineSeries::new(
-                s.points.iter().map(|&(x, m, _)| (x, m)),
-                color.stroke_width(2),
-            ))
-            .map_err(e)?
-            .label(s.name.as_str())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
+        let points = s.points.iter().map(|&(x, m, _)| (x, m));
+        let drawn = if s.dashed {
+            chart
+                .draw_series(DashedLineSeries::new(points, 10, 6, color.stroke_width(2)))
+                .map_err(e)?
+        } else {
+            chart
+                .draw_series(LineSeries::new(points, color.stroke_width(2)))
+                .map_err(e)?
+        };
+        // The legend's line in two pieces, touching (solid) or apart (dashed): one
+        // element type either way.
+        let gap = if s.dashed { (7, 13) } else { (10, 10) };
+        drawn.label(s.name.as_str()).legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (gap.0, 0)], color.stroke_width(2))
+                + PathElement::new(vec![(gap.1, 0), (20, 0)], color.stroke_width(2))
+        });
     }
     chart
         .configure_series_labels()
@@ -296,6 +371,7 @@ mod tests {
         let band = Band {
             name: "aspl".into(),
             color: 0,
+            dashed: false,
             points: (1..=5)
                 .map(|i| {
                     (
@@ -322,5 +398,31 @@ mod tests {
         let r = bars("t", "per 100", &[g]).unwrap();
         assert_eq!(&r.png[1..4], b"PNG");
         assert!(r.svg.contains("shots"));
+        // A goal difference below zero, one line dashed: both drawn, with the zero line.
+        let diff = |dashed: bool, shift: f64| Band {
+            name: format!("d{shift}"),
+            color: 1,
+            dashed,
+            points: (0..=4)
+                .map(|i| {
+                    let m = f64::from(i) * 0.2 - shift;
+                    (f64::from(i), m, Some((m - 0.3, m + 0.3)))
+                })
+                .collect(),
+        };
+        let r = signed_bands(
+            "t",
+            "games",
+            "diff",
+            4.0,
+            &[diff(false, 1.0), diff(true, 0.5)],
+        )
+        .unwrap();
+        assert_eq!(&r.png[1..4], b"PNG");
+        assert!(
+            r.svg.contains("-1.0") && r.svg.contains("polygon"),
+            "labels below 0"
+        );
+        assert!(r.svg.contains("d0.5") && r.svg.contains("d1"));
     }
 }
