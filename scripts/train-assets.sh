@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Rebuilds the trained policies the app starts with (assets/policies/, compiled into the app):
-# 300 games of 3000 cycles, ASPL blue against pure-Q yellow, 5 v 5, seed 7.
-# Takes two to five minutes here. Rebuild the app afterwards: the files are compiled in.
+# 300 games of 3000 cycles, ASPL blue against pure-Q yellow, 5 v 5, seed 7, with the frozen
+# checkpoint evaluation every 50 games (assets/policies/eval.csv, which the panel plots).
+# Takes three to six minutes here. Rebuild the app afterwards: the files are compiled in.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=runs/assets
 cargo run --release --no-default-features -- train --team-size 5 --blue aspl --yellow q \
-  --games 300 --cycles 3000 --seed 7 --out "$out" --force --quiet
+  --games 300 --cycles 3000 --seed 7 --eval-every 50 --out "$out" --force --quiet
 mkdir -p assets/policies
 for team in blue yellow; do
   # -n: no name or time stamp, so the same policy gives the same bytes.
@@ -14,4 +15,5 @@ for team in blue yellow; do
   mv "assets/policies/$team.policy.json.gz.tmp" "assets/policies/$team.policy.json.gz"
 done
 cp "$out/summary.json" assets/policies/summary.json
-echo "wrote assets/policies/{blue,yellow}.policy.json.gz and summary.json"
+cp "$out/eval.csv" assets/policies/eval.csv
+echo "wrote assets/policies/{blue,yellow}.policy.json.gz, summary.json and eval.csv"

@@ -25,7 +25,7 @@ use crate::logic::field::Potentials;
 use crate::logic::pitch::{Pitch, RobotId, Team};
 use crate::logic::policy::TeamPolicy;
 use crate::logic::qlearning::{beta_at, boltzmann_probs};
-use crate::run::write_atomic;
+use crate::run::{EvalRow, write_atomic};
 use crate::sim::{
     AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, LearnControl,
     Learner, MatchConfig, MatchState, Perception, Policies, PotentialField, Robot, SimControl,
@@ -39,6 +39,18 @@ pub const EMBEDDED_POLICIES: [&[u8]; 2] = [
     include_bytes!("../assets/policies/blue.policy.json.gz"),
     include_bytes!("../assets/policies/yellow.policy.json.gz"),
 ];
+
+/// The frozen checkpoint evaluation of the embedded policies' training run (its
+/// `eval.csv`), which the panel plots.
+pub const EMBEDDED_EVAL_CSV: &str = include_str!("../assets/policies/eval.csv");
+
+/// Reads an `eval.csv` (the rows `train` writes).
+pub fn parse_eval_csv(text: &str) -> Result<Vec<EvalRow>, String> {
+    csv::Reader::from_reader(text.as_bytes())
+        .deserialize()
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("not a valid eval.csv: {e}"))
+}
 
 /// The text of an embedded (gzipped) policy file.
 pub fn embedded_policy_text(team: Team) -> std::io::Result<String> {
@@ -280,6 +292,11 @@ pub struct Front {
     pub kicks: VecDeque<KickMark>,
     /// Recent collisions.
     pub collisions: VecDeque<CollisionMark>,
+    /// The frozen checkpoint evaluation of the training runs of the policies on the pitch:
+    /// the embedded policies' `eval.csv`, or for a policy loaded from a run folder the rows
+    /// of that folder's `eval.csv` for its side. A team whose policy has no such record (a
+    /// fresh table, a file from elsewhere) has no rows.
+    pub eval_curve: Vec<EvalRow>,
     owed_steps: f64,
     pending_cycles: u32,
     frame: u64,
@@ -302,10 +319,9 @@ fn structural(c: &SimConfig) -> SimConfig {
 
 impl Front {
     /// The app's first match: the default config with the embedded trained policies,
-    /// learning on from where their training stopped (β at its end value). Frozen greedy
-    /// play ("train live" off) is deterministic on both sides, so after the first goal
-    /// every kick-off replays the same trial; Boltzmann choice at the trained β keeps the
-    /// game varied while it stays close to the trained policy.
+    /// learning on from where their training stopped (β at its end value): Boltzmann choice
+    /// at the trained β stays close to the trained policy. Frozen greedy play ("train live"
+    /// off) is varied by the world's noise alone.
     pub fn with_embedded_policies() -> Front {
         let config = SimConfig::default();
         let loaded = Team::BOTH.map(|t| {
@@ -320,8 +336,15 @@ impl Front {
             .zip(&loaded)
             .filter_map(|(t, r)| r.as_ref().err().map(|e| format!("{}: {e}", t.name())))
             .collect();
+        let ok = loaded.each_ref().map(Result::is_ok);
         let mut front =
             Front::new(config, loaded.map(Result::ok)).expect("the default config is valid");
+        // The record belongs to the embedded policies: only the teams that loaded keep it.
+        front.eval_curve = parse_eval_csv(EMBEDDED_EVAL_CSV)
+            .unwrap_or_default()
+            .into_iter()
+            .filter(|r| ok[r.team.index()])
+            .collect();
         if !failed.is_empty() {
             front.fail(format!(
                 "the embedded trained policies did not load, starting untrained ({})",
@@ -345,6 +368,7 @@ impl Front {
             trail: VecDeque::new(),
             kicks: VecDeque::new(),
             collisions: VecDeque::new(),
+            eval_curve: Vec::new(),
             owed_steps: 0.0,
             pending_cycles: 0,
             frame: 0,
@@ -450,7 +474,17 @@ impl Front {
                 self.report(r.map(|()| format!("saved the config to {}", path.display())));
             }
             UiAction::LoadPolicy(team, path) => match std::fs::read(&path) {
-                Ok(bytes) => self.load_policy_bytes(team, &path.display().to_string(), &bytes),
+                Ok(bytes) => {
+                    if self.load_policy_bytes(team, &path.display().to_string(), &bytes) {
+                        // A policy from a run folder brings that run's checkpoint record.
+                        let rows = std::fs::read_to_string(path.with_file_name("eval.csv"))
+                            .ok()
+                            .and_then(|t| parse_eval_csv(&t).ok())
+                            .unwrap_or_default();
+                        self.eval_curve
+                            .extend(rows.into_iter().filter(|r| r.team == team));
+                    }
+                }
                 Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
             },
             UiAction::LoadPolicyBytes(team, name, bytes) => {
@@ -760,10 +794,14 @@ impl Front {
         }
     }
 
-    fn load_policy_bytes(&mut self, team: Team, what: &str, bytes: &[u8]) {
+    /// Loads a policy file's bytes into `team`; true when it replaced the team's tables.
+    fn load_policy_bytes(&mut self, team: Team, what: &str, bytes: &[u8]) -> bool {
         match file_text(bytes) {
             Ok(text) => self.load_policy_text(team, &text, what),
-            Err(e) => self.fail(format!("cannot read {what}: {e}")),
+            Err(e) => {
+                self.fail(format!("cannot read {what}: {e}"));
+                false
+            }
         }
     }
 
@@ -782,27 +820,35 @@ impl Front {
         }
     }
 
-    fn load_policy_text(&mut self, team: Team, text: &str, what: &str) {
+    /// Loads a policy file's text into `team`; true when it replaced the team's tables
+    /// (whose old checkpoint record is then dropped).
+    fn load_policy_text(&mut self, team: Team, text: &str, what: &str) -> bool {
         let c = &self.config;
         let t = c.team(team);
         if !t.kind.learns() {
             let kind = t.kind;
-            return self.fail(format!(
+            self.fail(format!(
                 "{} is {kind}; choose aspl or q to load a policy",
                 team.name()
             ));
+            return false;
         }
         match TeamPolicy::from_json(text, t.kind, t.size, &c.state, &c.learning) {
             Ok(p) => {
                 let games = p.games_trained;
                 self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = Some(p);
                 self.set_games_before();
+                self.eval_curve.retain(|r| r.team != team);
                 self.message = Some(Message {
                     text: format!("loaded {what} into {} ({games} games trained)", team.name()),
                     error: false,
                 });
+                true
             }
-            Err(e) => self.fail(format!("cannot load {what}: {e}")),
+            Err(e) => {
+                self.fail(format!("cannot load {what}: {e}"));
+                false
+            }
         }
     }
 
@@ -820,11 +866,13 @@ impl Front {
                 && self.config.state == config.state;
             old[t.index()].clone().filter(|_| fits)
         });
+        let kept = keep.each_ref().map(Option::is_some);
         let learning = Team::BOTH.map(|t| self.learning(t));
         match build_sim(&config, keep) {
             Ok(sim) => {
                 self.sim = sim;
                 self.config = config;
+                self.eval_curve.retain(|r| kept[r.team.index()]);
                 self.trail.clear();
                 self.kicks.clear();
                 self.collisions.clear();

@@ -34,6 +34,12 @@ fn train(out: &Path, extra: &[&str]) -> Output {
         "3",
         "--cycles",
         "60",
+        "--eval-every",
+        "2",
+        "--eval-games",
+        "2",
+        "--eval-cycles",
+        "40",
         "--quiet",
         "--out",
     ];
@@ -67,6 +73,7 @@ fn train_writes_the_run_folder() {
             "passes",
             "passes_completed",
             "collisions_own",
+            "kicks",
             "states_visited",
             "levels",
         ] {
@@ -78,13 +85,37 @@ fn train_writes_the_run_folder() {
         "games",
         "cycles",
         "wall_seconds",
+        "eval_seconds",
+        "eval",
         "seed",
         "config",
     ] {
         assert!(s.get(key).is_some(), "{key} missing");
     }
     assert_eq!(s["games"], 3);
-    assert_eq!(s["cycles"], 180);
+    assert_eq!(
+        s["cycles"], 180,
+        "training cycles only, not the evaluation's"
+    );
+    assert_eq!(s["eval"]["every"], 2);
+    // Checkpoints at games 0, 2 and 3 (the end), for both learning teams against both
+    // reference opponents, each over 2 games of 40 cycles.
+    let eval = std::fs::read_to_string(out.join("eval.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = eval
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 3 * 2 * 2, "{eval}");
+    let at: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(
+        at,
+        ["0", "0", "0", "0", "2", "2", "2", "2", "3", "3", "3", "3"]
+    );
+    for r in &rows {
+        assert_eq!((r[4], r[5]), ("2", "80"), "2 games of 40 cycles: {r:?}");
+    }
+    assert!(eval.starts_with("games_trained,team,kind,opponent,games,cycles,goals_for"));
     assert_eq!(s["blue"]["kind"], "aspl");
     assert!(out.join("blue.policy.json").exists() && out.join("yellow.policy.json").exists());
     // A second run into the same folder is refused, and nothing is destroyed.

@@ -476,7 +476,8 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         assert_eq!(row["verdict"], want, "{row:?}");
     }
 
-    // Table 2 from the frozen teams after all games against scripted, by hand.
+    // Table 2 from the frozen teams of the last quarter of training (here only the last
+    // checkpoint, after 2 games) against the untrained ASPL team, by hand.
     let t2 = csv_maps(out.join("table2.csv"));
     assert_eq!(t2.len(), 8);
     for row in &t2 {
@@ -484,7 +485,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         let alg = algs.iter().position(|a| *a == row["algorithm"]).unwrap();
         let xs: Vec<f64> = (0..2)
             .filter_map(|k| {
-                let e = eval_row(&out, &run("base", 5, k), k, alg, "scripted", 2);
+                let e = eval_row(&out, &run("base", 5, k), k, alg, "aspl", 2);
                 let c = |col: &str| num(&e, col);
                 let per100 = |a: f64, b: f64| (b > 0.0).then(|| 100.0 * a / b);
                 match row["metric"].as_str() {
@@ -562,7 +563,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         "1 v 1: ASPL's training curve does not fall",
         "## Learning gain (frozen checkpoint evaluation)",
         "![5 v 5: frozen goal difference](plots/gain-size-05.png)",
-        "Measured on the frozen, greedy teams after all 2 training games against the common opponent scripted",
+        "(the checkpoint after 2 games, 2 games of 100 cycles each) against the common opponent untrained Q + ASPL",
         "| collisions per minute |",
         "## Arms",
         "| `fast` |",

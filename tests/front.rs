@@ -311,3 +311,56 @@ fn policy_files_may_be_gzipped_and_bad_bytes_are_named() {
     assert!(error_text(&f).contains("not UTF-8"), "{:?}", f.message);
     assert_eq!(f.policies(), &before);
 }
+
+#[test]
+fn the_eval_plot_follows_the_policies_on_the_pitch() {
+    // The shipped policies bring their training run's checkpoint record, both teams, from
+    // game 0 to the end of their training.
+    let f = Front::with_embedded_policies();
+    for team in Team::BOTH {
+        let rows: Vec<_> = f.eval_curve.iter().filter(|r| r.team == team).collect();
+        assert!(rows.iter().any(|r| r.games_trained == 0), "{team:?}");
+        let trained = f.policies()[team.index()].as_ref().unwrap().games_trained;
+        assert!(
+            rows.iter().any(|r| u64::from(r.games_trained) == trained),
+            "{team:?}: a checkpoint at the end of its {trained} games"
+        );
+    }
+    // A fresh match has none; a policy loaded from a run folder brings that folder's rows
+    // for its side, and loading another file without a record drops them again.
+    let dir = tempfile::tempdir().unwrap();
+    let c = small();
+    let opts = aspl_soccer::run::RunOptions {
+        eval: aspl_soccer::run::EvalOptions {
+            every: 2,
+            games: 1,
+            cycles: 30,
+            ..Default::default()
+        },
+        ..common::options(c.clone(), 3, dir.path().to_path_buf())
+    };
+    aspl_soccer::run::run(&opts).unwrap();
+    let mut f = front();
+    assert!(f.eval_curve.is_empty());
+    f.apply(UiAction::LoadPolicy(
+        Team::Blue,
+        dir.path().join("blue.policy.json"),
+    ));
+    assert!(!f.message.as_ref().unwrap().error, "{:?}", f.message);
+    let at: Vec<u32> = f.eval_curve.iter().map(|r| r.games_trained).collect();
+    // Checkpoints 0, 2 and 3, against scripted and untrained ASPL.
+    assert_eq!(at, [0, 0, 2, 2, 3, 3]);
+    assert!(f.eval_curve.iter().all(|r| r.team == Team::Blue));
+    let copy = dir.path().join("elsewhere");
+    std::fs::create_dir(&copy).unwrap();
+    std::fs::copy(
+        dir.path().join("blue.policy.json"),
+        copy.join("blue.policy.json"),
+    )
+    .unwrap();
+    f.apply(UiAction::LoadPolicy(
+        Team::Blue,
+        copy.join("blue.policy.json"),
+    ));
+    assert!(f.eval_curve.is_empty(), "no eval.csv beside it");
+}

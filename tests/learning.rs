@@ -1,88 +1,112 @@
-//! Learning works: after a few hundred short games a trained ASPL team beats a random team by
-//! a clear margin at 1 v 1 and 5 v 5, the 1 v 1 learning curve rises, and trained pure Q beats
-//! its untrained self. The figures these margins were set from are in the README.
+//! Learning works, measured the way that cannot be fooled (SPEC section 7): the learning
+//! team's tables are frozen before and after training and play greedy games against a fixed
+//! opponent on held-out seeds. A team that never trained has the same frozen tables at both
+//! checkpoints, so its gain is exactly zero and these tests fail for it. The figures the
+//! margins were set from are in the comments (release and test builds give the same bits).
 
 mod common;
 
 use aspl_soccer::logic::config::TeamKind;
-use aspl_soccer::run::{CurveRow, RunOptions, run, simulate};
+use aspl_soccer::logic::pitch::Team;
+use aspl_soccer::run::{EvalOptions, EvalRow, RunOptions, simulate};
 
-fn goals(curve: &[CurveRow], blocks: std::ops::Range<usize>) -> u32 {
-    curve[blocks].iter().map(|r| r.blue_goals).sum()
-}
-
-/// Trains `blue` against random for 300 games of 300 cycles (seed 21), then plays the frozen
-/// policy against random for `eval_games` games (seed 99). Returns the training curve (blocks
-/// of 50 games) and the evaluation's (blue, yellow) goals.
-fn train_then_eval(size: usize, blue: TeamKind, eval_games: u32) -> (Vec<CurveRow>, u32, u32) {
-    let dir = tempfile::tempdir().unwrap();
-    let c = common::config(size, blue, TeamKind::Random, 300, 21);
-    let trained = run(&RunOptions {
-        block: 50,
-        ..common::options(c.clone(), 300, dir.path().to_path_buf())
+/// Trains `blue` against `yellow` for `games` games of `cycles` cycles (seed `seed`) and
+/// returns blue's checkpoint rows against `opponent`: before training and after it.
+fn frozen_before_after(
+    size: usize,
+    blue: TeamKind,
+    yellow: TeamKind,
+    games: u32,
+    cycles: u32,
+    seed: u64,
+    opponent: TeamKind,
+    eval_cycles: u32,
+) -> (EvalRow, EvalRow) {
+    let c = common::config(size, blue, yellow, cycles, seed);
+    let r = simulate(&RunOptions {
+        eval: EvalOptions {
+            every: games,
+            games: 40,
+            cycles: eval_cycles,
+            seed: 99,
+            opponents: vec![opponent],
+        },
+        ..common::options(c, games, "unused".into())
     })
     .unwrap();
-    let eval = RunOptions {
-        load: [Some(dir.path().join("blue.policy.json")), None],
-        learn: false,
-        config: aspl_soccer::SimConfig { seed: 99, ..c },
-        ..common::options(Default::default(), eval_games, dir.path().join("eval"))
-    };
-    let s = run(&eval).unwrap().summary;
-    (trained.curve, s.blue.stats.goals, s.yellow.stats.goals)
+    let blue_rows: Vec<EvalRow> = r
+        .eval
+        .into_iter()
+        .filter(|e| e.team == Team::Blue)
+        .collect();
+    assert_eq!(blue_rows.len(), 2, "checkpoints at game 0 and game {games}");
+    assert_eq!(
+        (blue_rows[0].games_trained, blue_rows[1].games_trained),
+        (0, games)
+    );
+    (blue_rows[0].clone(), blue_rows[1].clone())
 }
 
 #[test]
-fn trained_aspl_beats_random_at_1v1_and_its_curve_rises() {
-    // Measured (release build, same seeds): trained 204 : 25; goals per 50 training games
-    // 67, 109, 117, 130, 171, 150.
-    let (curve, b, y) = train_then_eval(1, TeamKind::Aspl, 40);
+fn trained_aspl_beats_its_untrained_self_at_5v5() {
+    // ASPL against pure Q, 120 games of 1000 cycles, seeds 21 to 23; then 40 frozen games of
+    // 600 cycles against an untrained ASPL team. Measured: goal difference per game -0.25
+    // before, 0.85, 2.275 and -0.15 after (gains 1.1, 2.5, 0.1; mean 1.23).
+    let gains: Vec<f64> = std::thread::scope(|s| {
+        let runs: Vec<_> = [21, 22, 23]
+            .map(|seed| {
+                s.spawn(move || {
+                    frozen_before_after(
+                        5,
+                        TeamKind::Aspl,
+                        TeamKind::Q,
+                        120,
+                        1000,
+                        seed,
+                        TeamKind::Aspl,
+                        600,
+                    )
+                })
+            })
+            .into_iter()
+            .collect();
+        runs.into_iter()
+            .map(|h| {
+                let (before, after) = h.join().unwrap();
+                assert_eq!(before.opponent, TeamKind::Aspl);
+                after.goal_diff_per_game - before.goal_diff_per_game
+            })
+            .collect()
+    });
+    let mean = gains.iter().sum::<f64>() / gains.len() as f64;
     assert!(
-        b >= 2 * y.max(1) && b >= 40,
-        "trained aspl {b} : {y} random"
-    );
-    let (first, last) = (goals(&curve, 0..2), goals(&curve, 4..6));
-    assert!(
-        last as f64 >= 1.3 * first as f64,
-        "first 100 games {first} goals, last 100 {last}"
-    );
-}
-
-#[test]
-fn trained_aspl_beats_random_at_5v5() {
-    // Measured (release build, same seeds): trained 125 : 39, untrained 124 : 32.
-    let (_, b, y) = train_then_eval(5, TeamKind::Aspl, 100);
-    assert!(
-        2 * b >= 3 * y && b >= y + 25,
-        "trained aspl {b} : {y} random"
+        mean >= 0.5,
+        "frozen goal difference per game gained {gains:?} (mean {mean:.2}) over the untrained tables"
     );
 }
 
 #[test]
 fn pure_q_learns_to_beat_its_untrained_self() {
-    // Untrained pure Q plays uniformly at random; after training it must score clearly more
-    // than its untrained self against the same opponent and seed.
-    let c = common::config(1, TeamKind::Q, TeamKind::Random, 300, 23);
-    let before = simulate(&RunOptions {
-        learn: false,
-        ..common::options(c.clone(), 40, "unused".into())
-    })
-    .unwrap()
-    .summary;
-    let dir = tempfile::tempdir().unwrap();
-    run(&common::options(c.clone(), 300, dir.path().to_path_buf())).unwrap();
-    let eval = RunOptions {
-        load: [Some(dir.path().join("blue.policy.json")), None],
-        learn: false,
-        ..common::options(c, 40, dir.path().join("eval"))
-    };
-    let after = run(&eval).unwrap().summary;
+    // Untrained pure Q plays uniformly at random. 1 v 1 against random, 300 games of 300
+    // cycles (seed 23), then 40 frozen games of 300 cycles against random (seed 99).
+    // Measured: 32 : 36 before, 90 : 35 after.
+    let (before, after) = frozen_before_after(
+        1,
+        TeamKind::Q,
+        TeamKind::Random,
+        300,
+        300,
+        23,
+        TeamKind::Random,
+        300,
+    );
     assert!(
-        after.blue.stats.goals >= 2 * before.blue.stats.goals.max(1),
+        after.goals_for >= 2 * before.goals_for.max(1)
+            && after.goal_diff_per_game >= before.goal_diff_per_game + 1.0,
         "trained {}:{}, untrained {}:{}",
-        after.blue.stats.goals,
-        after.yellow.stats.goals,
-        before.blue.stats.goals,
-        before.yellow.stats.goals
+        after.goals_for,
+        after.goals_against,
+        before.goals_for,
+        before.goals_against
     );
 }

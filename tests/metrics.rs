@@ -25,6 +25,9 @@ impl Scene {
         c.pitch = PitchSize::Middle;
         c.noise = Noise::none();
         let mut app = headless_app(c).unwrap();
+        // The first step starts the game, whose kick-off puts everyone at home facing the
+        // opponent goal: the scene is set up after it.
+        step(&mut app);
         {
             let w = app.world_mut();
             let mut q = w.query::<(&mut Robot, &mut Transform)>();
@@ -39,13 +42,6 @@ impl Scene {
                 *t = Transform::from_xyz(at.x, at.y, 0.0)
                     .with_rotation(Quat::from_rotation_z(heading));
             }
-            let mut b = w.query_filtered::<&mut Transform, With<Ball>>();
-            b.single_mut(w).unwrap().translation = ball.extend(0.0);
-        }
-        // The first step starts the game (its kick-off puts everyone home, where they are).
-        step(&mut app);
-        {
-            let w = app.world_mut();
             let mut b = w.query_filtered::<&mut Transform, With<Ball>>();
             b.single_mut(w).unwrap().translation = ball.extend(0.0);
         }
@@ -152,32 +148,40 @@ fn an_intercepted_pass_fails() {
     assert_eq!((t.passes, t.passes_completed), (1, 0), "{t:?}");
 }
 
-#[test]
-fn one_long_contact_is_one_collision_episode() {
-    let far = (Vec2::new(0.9, 0.6), 0.0);
-    let a = Vec2::new(-0.3, 0.0);
-    let b = Vec2::new(-0.3 + 0.2, 0.0);
-    let mut s = Scene::new(&[(a, 0.0), (b, 0.0)], &[far], Vec2::new(0.0, -0.7));
-    // Robot 1 drives into robot 2 and keeps pushing for 3 s.
-    s.command(
-        B1,
-        HumanCommand {
-            drive: Vec2::X,
-            kick: false,
-        },
-    );
-    s.wait(3.0);
-    assert_eq!(s.team(Team::Blue).collisions_own, 1);
-    // Robot 1 backs off for 0.8 s (robot 2 returns to its spot), then drives in again: a
-    // second episode.
+/// Drives robots 1 and 2 of blue head-on into each other (or apart) for `seconds`: equal
+/// and opposite forces on one line, so they press face to face without sliding off.
+fn push(s: &mut Scene, seconds: f32, together: bool) {
+    let b2 = RobotId {
+        team: Team::Blue,
+        number: 2,
+    };
+    let sign = if together { 1.0 } else { -1.0 };
     let drive = |x: f32| HumanCommand {
         drive: Vec2::new(x, 0.0),
         kick: false,
     };
-    s.command(B1, drive(-1.0));
-    s.wait(0.8);
+    s.command(B1, drive(sign));
+    s.command(b2, drive(-sign));
+    s.wait(seconds);
+}
+
+#[test]
+fn one_long_contact_is_one_collision_episode() {
+    let far = (Vec2::new(0.9, 0.6), 0.0);
+    let a = (Vec2::new(-0.5, 0.0), 0.0);
+    let b = (Vec2::new(-0.3, 0.0), std::f32::consts::PI);
+    let mut s = Scene::new(&[a, b], &[far], Vec2::new(0.0, -0.7));
+    // Pressed together for 3 s: one episode.
+    push(&mut s, 3.0, true);
     assert_eq!(s.team(Team::Blue).collisions_own, 1);
-    s.command(B1, drive(1.0));
-    s.wait(2.0);
+    // Apart for a moment (well under 0.5 s) and together again: still the same episode.
+    push(&mut s, 0.1, false);
+    push(&mut s, 1.0, true);
+    assert_eq!(s.team(Team::Blue).collisions_own, 1);
+    // Apart for a second, then together again: a second episode.
+    push(&mut s, 0.5, false);
+    push(&mut s, 0.5, true);
+    assert_eq!(s.team(Team::Blue).collisions_own, 1, "still apart");
+    push(&mut s, 2.0, true);
     assert_eq!(s.team(Team::Blue).collisions_own, 2);
 }

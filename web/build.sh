@@ -5,18 +5,26 @@
 # wasm-bindgen crate in Cargo.lock (cargo install).
 #
 #   web/build.sh          build (the cargo profile `web`: small, fat LTO)
+#   web/build.sh --ci     build with the profile `web-ci` instead: no LTO, many codegen
+#                         units, a few times faster to build and a larger module (for tests)
 #   web/build.sh --opt    also shrink the module with wasm-opt -Os (npm's binaryen; minutes
 #                         here, so its output is cached by the input's hash)
+#   web/build.sh --clippy lint the project's code as it compiles (clippy-driver as the
+#                         workspace wrapper, warnings are errors): CI's wasm lint pass
 #
 # Then serve it: python3 -m http.server -d web/dist 8000  (and open http://127.0.0.1:8000)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 opt=0
+clippy=0
+profile=web
 for a in "$@"; do
   case "$a" in
     --opt) opt=1 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --ci) profile=web-ci ;;
+    --clippy) clippy=1 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "web/build.sh: unknown option $a (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -51,9 +59,17 @@ if ! wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $version"; then
   fi
 fi
 
-echo "== cargo build --profile web --target $target --features web"
-cargo build --locked --profile web --target "$target" --features web --bin aspl-soccer
-out_dir="${CARGO_TARGET_DIR:-target}/$target/web"
+echo "== cargo build --profile $profile --target $target --features web"
+if [ "$clippy" = 1 ]; then
+  # What `cargo clippy` does, on a real build: only the workspace's crates go through
+  # clippy-driver (the dependencies, and the wasm-bindgen-cli install above, do not).
+  RUSTC_WORKSPACE_WRAPPER="$(rustup which clippy-driver)" \
+    CLIPPY_ARGS="-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__" \
+    cargo build --locked --profile "$profile" --target "$target" --features web --bin aspl-soccer
+else
+  cargo build --locked --profile "$profile" --target "$target" --features web --bin aspl-soccer
+fi
+out_dir="${CARGO_TARGET_DIR:-target}/$target/$profile"
 
 dist=web/dist
 mkdir -p "$dist"

@@ -415,6 +415,53 @@ fn two_lines(ui: &mut egui::Ui, id: &str, y_label: &str, series: [Vec<[f64; 2]>;
         });
 }
 
+/// The frozen checkpoint evaluation of the training runs of the policies on the pitch:
+/// goal difference per game against each reference opponent, by games trained.
+fn eval_plot(ui: &mut egui::Ui, front: &Front) {
+    let rows = &front.eval_curve;
+    if rows.is_empty() {
+        ui.label("Frozen checkpoint evaluation: none for the policies on the pitch");
+        return;
+    }
+    ui.label("Frozen checkpoint evaluation of the policies' training: goal difference per game");
+    Plot::new("eval")
+        .height(130.0)
+        .legend(Legend::default())
+        .x_axis_label("games trained")
+        .y_axis_label("goals for − against")
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for team in Team::BOTH {
+                let mut opponents: Vec<TeamKind> = rows
+                    .iter()
+                    .filter(|r| r.team == team)
+                    .map(|r| r.opponent)
+                    .collect();
+                opponents.dedup();
+                opponents.sort_by_key(|k| k.name());
+                opponents.dedup();
+                for (i, opp) in opponents.into_iter().enumerate() {
+                    let pts: Vec<[f64; 2]> = rows
+                        .iter()
+                        .filter(|r| r.team == team && r.opponent == opp)
+                        .map(|r| [f64::from(r.games_trained), r.goal_diff_per_game])
+                        .collect();
+                    let kind = rows
+                        .iter()
+                        .find(|r| r.team == team)
+                        .map_or("", |r| r.kind.name());
+                    let name = format!("{} {kind} vs {opp}", team.name());
+                    let mut line =
+                        Line::new(name, PlotPoints::from(pts)).color(to_egui(team_color(team)));
+                    if i > 0 {
+                        line = line.style(egui_plot::LineStyle::dashed_loose());
+                    }
+                    plot.line(line);
+                }
+            }
+        });
+}
+
 fn plots_section(ui: &mut egui::Ui, front: &Front) {
     let log = front.log();
     // The rows `train` writes to curve.csv, one per block (the last one partial).
@@ -470,6 +517,7 @@ fn plots_section(ui: &mut egui::Ui, front: &Front) {
             ]
         }),
     );
+    eval_plot(ui, front);
     ui.label("Q-table states visited (at each block's end)");
     two_lines(
         ui,

@@ -30,8 +30,9 @@ pub struct RobotParams {
     /// Half-angle of the front cone in which the ball is kickable (degrees).
     pub kick_cone_deg: f32,
     /// A kick goes at most this far off the robot's heading (degrees); a kick aimed wider
-    /// first brings the robot round behind the ball. 180: any direction away from the robot
-    /// (the kick only has to leave its front half-plane).
+    /// first brings the robot round behind the ball, as a real robot's push does. 180: any
+    /// direction away from the robot (the kick only has to leave its front half-plane; the
+    /// project's earlier model).
     pub kick_max_off_heading_deg: f32,
     /// Largest turn rate of the body (rad/s).
     pub turn_rate_max: f32,
@@ -47,7 +48,7 @@ impl Default for RobotParams {
             kick_speed_max_mps: 3.0,
             kick_margin_m: 0.03,
             kick_cone_deg: 60.0,
-            kick_max_off_heading_deg: 180.0,
+            kick_max_off_heading_deg: 60.0,
             turn_rate_max: 12.0,
             ball_damping: 0.6,
         }

@@ -244,10 +244,54 @@ pub struct RuleConfig {
 }
 
 impl Default for RuleConfig {
-    /// SPEC section 4, with one addition: a robot that has the ball but matched none of the
-    /// ball rules (pressed, no free teammate, outside its defensive zone) keeps dribbling
-    /// rather than walking away from the ball to its home position.
+    /// SPEC section 4, read as the project does (README, "The rule ε"): "pressed" is the
+    /// nearest opponent's RP_Qi (the paper's equation 1 lists RP_Qi per opponent); robot 1
+    /// of a team of four or more keeps goal; only one robot makes the support run to the
+    /// opponent goal (the method's premise, no overlap of teammates' actions, beyond level
+    /// 4); field players' homes follow the ball by half its x. A robot that has the ball
+    /// but matched none of the ball rules keeps dribbling rather than walking away from it.
+    /// [`RuleConfig::legacy`] is the project's earlier rule.
     fn default() -> Self {
+        use Condition::*;
+        let rule = |when: &[Condition], level| Rule {
+            when: when.to_vec(),
+            level,
+        };
+        RuleConfig {
+            thresholds: Thresholds::default(),
+            press: PressMeasure::Nearest,
+            keeper: true,
+            home_follows_ball: 0.5,
+            rules: vec![
+                rule(&[IsKeeper, HasBall], Level::KickAway),
+                rule(
+                    &[IsKeeper, NearestToBall, BallInDefensiveZone],
+                    Level::DashToBall,
+                ),
+                rule(&[IsKeeper], Level::Search),
+                rule(&[HasBall, NearGoal], Level::KickToGoal),
+                rule(&[HasBall, BallInDefensiveZone, Pressed], Level::KickAway),
+                rule(&[HasBall, NotPressed], Level::Dribble),
+                rule(&[HasBall, Pressed, TeammateLessPressed], Level::Pass),
+                rule(&[HasBall], Level::Dribble),
+                rule(&[NoBall, NearestToBall], Level::DashToBall),
+                rule(&[NoBall, OpponentVeryClose], Level::AvoidOpponent),
+                rule(
+                    &[NoBall, BallInAttackingHalf, BestSupport],
+                    Level::DashToGoal,
+                ),
+                rule(&[], Level::Search),
+            ],
+        }
+    }
+}
+
+impl RuleConfig {
+    /// The project's earlier rule (SPEC section 4 as first read): "pressed" is RP_Q summed
+    /// over every visible opponent, no keeper, fixed homes, and every robot that is not
+    /// going for the ball runs at the opponent goal whenever the ball is in the attacking
+    /// half.
+    pub fn legacy() -> Self {
         use Condition::*;
         let rule = |when: &[Condition], level| Rule {
             when: when.to_vec(),
@@ -406,7 +450,7 @@ mod tests {
         let p = potentials(&view, &w);
         select_level(
             &rule_context(&view, &p, &pitch, &w, PressMeasure::Sum),
-            &RuleConfig::default(),
+            &RuleConfig::legacy(),
         )
     }
 

@@ -39,28 +39,46 @@ pub struct StateEncoding {
     pub pitch_bands: u32,
     /// Whether to include the "a visible teammate is nearer the ball" bit.
     pub teammate_nearer_bit: bool,
-    /// An ASPL robot's state keeps only the parts its level uses ([`LEVEL_PARTS`]).
+    /// An ASPL robot's state keeps only the parts its level uses (`level_parts`).
     pub per_level: bool,
+    /// With `per_level`, which parts each level keeps (level 1 first), in index order: ball
+    /// distance, ball bearing, nearest-opponent distance, its bearing, pitch band, teammate
+    /// bit.
+    pub level_parts: [[bool; 6]; 8],
 }
 
-/// Which parts of the state each level keeps with `per_level`, in index order: ball
-/// distance, ball bearing, nearest-opponent distance, its bearing, pitch band, teammate bit.
+/// The default `level_parts`: what each level's action depends on, kept coarse so that
+/// each row gathers many trials (the ablations in `docs/ABLATIONS.md`).
 pub const LEVEL_PARTS: [[bool; 6]; 8] = [
-    // 1 Kick-to-Goal: where the ball lies against the goal line, who is near, how far up.
-    [false, true, true, true, true, false],
+    // 1 Kick-to-Goal: where the ball lies against the goal line, the nearest opponent's
+    // distance and bearing.
+    [false, true, true, true, false, false],
     // 2 Kick-Away: the same.
-    [false, true, true, true, true, false],
-    // 3 Dribble: the same.
-    [false, true, true, true, true, false],
-    // 4 Dash-to-Ball: how far and which way the ball is, how near an opponent is.
-    [true, true, true, false, false, false],
-    // 5 Avoid: the opponent's distance and bearing, and where on the pitch.
-    [false, false, true, true, true, false],
-    // 6 Dash-to-Goal: the ball's distance, the opponent's, and where on the pitch.
-    [true, false, true, false, true, false],
-    // 7 Search: the ball's distance, where on the pitch, whether a mate is nearer the ball.
-    [true, false, false, false, true, true],
+    [false, true, true, true, false, false],
+    // 3 Dribble: the ball's bearing and how near an opponent is.
+    [false, true, true, false, false, false],
+    // 4 Dash-to-Ball: how far the ball is.
+    [true, false, false, false, false, false],
+    // 5 Avoid: which way the nearest opponent is.
+    [false, false, false, true, false, false],
+    // 6 Dash-to-Goal: where on the pitch.
+    [false, false, false, false, true, false],
+    // 7 Search: where on the pitch.
+    [false, false, false, false, true, false],
     // 8 Pass: the ball against the goal line and the opponent pressing.
+    [false, true, true, true, false, false],
+];
+
+/// The per-level parts of the project's first per-level reading, finer than
+/// [`LEVEL_PARTS`] (the `f-h10` ablation arm).
+pub const LEVEL_PARTS_FINE: [[bool; 6]; 8] = [
+    [false, true, true, true, true, false],
+    [false, true, true, true, true, false],
+    [false, true, true, true, true, false],
+    [true, true, true, false, false, false],
+    [false, false, true, true, true, false],
+    [true, false, true, false, true, false],
+    [true, false, false, false, true, true],
     [false, true, true, true, false, false],
 ];
 
@@ -73,7 +91,8 @@ impl Default for StateEncoding {
             opponent_bearing_sectors: 4,
             pitch_bands: 3,
             teammate_nearer_bit: true,
-            per_level: false,
+            per_level: true,
+            level_parts: LEVEL_PARTS,
         }
     }
 }
@@ -150,7 +169,7 @@ impl StateEncoding {
     pub fn encode_level(&self, view: &LocalView, pitch: &Pitch, level: Level) -> u32 {
         let mut parts = self.parts(view, pitch);
         if self.per_level {
-            for (p, keep) in parts.iter_mut().zip(LEVEL_PARTS[level.index()]) {
+            for (p, keep) in parts.iter_mut().zip(self.level_parts[level.index()]) {
                 if !keep {
                     *p = 0;
                 }
@@ -224,11 +243,11 @@ mod tests {
     #[test]
     fn per_level_states_keep_only_their_parts() {
         let pitch = Pitch::from_size(PitchSize::Middle, 5);
-        let full = StateEncoding::default();
-        let compact = StateEncoding {
-            per_level: true,
-            ..full.clone()
+        let full = StateEncoding {
+            per_level: false,
+            ..StateEncoding::default()
         };
+        let compact = StateEncoding::default();
         let mut v = view();
         v.opponents = vec![Vec2::new(0.0, 0.1)];
         for level in Level::ALL {
@@ -237,10 +256,16 @@ mod tests {
                 full.encode(&v, &pitch)
             );
         }
-        // Search keeps the ball distance (bin 2), the band (1) and the teammate bit (0).
+        // Search keeps only the band (1): index 1 · 2 (the teammate bit's radix).
+        assert_eq!(compact.encode_level(&v, &pitch, Level::Search), 2);
+        let fine = StateEncoding {
+            level_parts: LEVEL_PARTS_FINE,
+            ..compact.clone()
+        };
+        // The fine reading keeps the ball distance (bin 2), the band and the teammate bit.
         let radices = full.radices();
         let want = ((2 * radices[1] * radices[2] * radices[3]) * radices[4] + 1) * radices[5];
-        assert_eq!(compact.encode_level(&v, &pitch, Level::Search), want);
+        assert_eq!(fine.encode_level(&v, &pitch, Level::Search), want);
         // Moving the opponent changes Avoid's state but not Search's.
         let mut w = v.clone();
         w.opponents = vec![Vec2::new(0.3, 0.0)];

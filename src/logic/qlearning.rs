@@ -82,9 +82,9 @@ pub struct LearnConfig {
     /// Use each row's current max for v(i(t+1)) in the backup instead of the value stored in
     /// the history (false: the paper's equation 3 reading). See [`backup`].
     pub fresh_v: bool,
-    /// A chosen action is held for up to this many decision cycles while the robot's level
-    /// stays the same (1: a new choice every cycle, as in the paper). Each choice is one
-    /// history entry.
+    /// A chosen action is held for up to this many decision cycles while the situation it
+    /// was chosen in lasts: an ASPL robot's level, a pure-Q robot's state (1: a new choice
+    /// every cycle, as in the paper). Each choice is one history entry.
     pub hold_cycles: u32,
     /// Whose experience an ASPL team's tables hold.
     pub aspl_table: AsplTable,
@@ -99,18 +99,18 @@ pub struct LearnConfig {
 impl Default for LearnConfig {
     fn default() -> Self {
         LearnConfig {
-            alpha: 0.2,
+            alpha: 0.005,
             gamma: 0.95,
             lambda: 0.9,
             h_max: 100,
             beta_start: 0.0,
             beta_end: 60.0,
             phase_games: 20,
-            greedy_pessimism: 0.3,
+            greedy_pessimism: 1.0,
             neutral_prior: 0.1,
             fresh_v: false,
-            hold_cycles: 1,
-            aspl_table: AsplTable::PerRobot,
+            hold_cycles: 30,
+            aspl_table: AsplTable::SharedAllHistories,
             first_visit: false,
         }
     }

@@ -121,11 +121,14 @@ fn choose_actions(
         } else {
             config.state.encode(perception, &pitch)
         };
-        // A learner's choice stands for up to `hold_cycles` cycles while its level does.
-        if kind.learns()
-            && chosen.held + 1 < config.learning.hold_cycles
-            && (kind == TeamKind::Q || chosen.level == level.0)
-        {
+        // A learner's choice stands for up to `hold_cycles` cycles while the situation it
+        // was made in lasts: an ASPL robot's level from ε, a pure-Q robot's state (its level
+        // is part of its own choice, so it has no other situation to watch).
+        let situation_lasts = match kind {
+            TeamKind::Aspl => chosen.level == level.0,
+            _ => chosen.state == s,
+        };
+        if kind.learns() && chosen.held + 1 < config.learning.hold_cycles && situation_lasts {
             chosen.held += 1;
             chosen.state = s;
             chosen.kicked = false;

@@ -275,17 +275,24 @@ fn table2_section(s: &mut String, r: &Report) {
     match r.table2_source {
         Table2Source::Eval {
             opponent,
+            from_games,
             games_trained,
         } => {
+            let when = if from_games == games_trained {
+                format!("the checkpoint after {games_trained} games")
+            } else {
+                format!("the checkpoints after {from_games} to {games_trained} games")
+            };
             let _ = writeln!(
                 s,
-                "Measured on the frozen, greedy teams after all {games_trained} training \
-                 games against the common opponent {} ({} game{} of {} cycles per run, each \
-                 run's counts pooled into one value): {definitions}.\n",
-                opponent_name(opponent),
+                "Measured on the frozen, greedy teams of the last quarter of training ({when}, \
+                 {} game{} of {} cycles each) against the common opponent {}, against which \
+                 both algorithms make attempts (against scripted the frozen teams hardly shoot \
+                 or pass); each run's counts pooled into one value: {definitions}.\n",
                 m.eval.games,
                 plural(m.eval.games),
-                m.eval.cycles
+                m.eval.cycles,
+                opponent_name(opponent),
             );
         }
         Table2Source::Training { blocks, of } => {

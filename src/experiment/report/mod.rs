@@ -103,6 +103,14 @@ impl RunData {
             .find(|e| e.team == team && e.opponent == opponent && e.games_trained == games_trained)
     }
 
+    /// Every checkpoint row of algorithm `alg` against `opponent`.
+    pub fn eval_rows(&self, alg: usize, opponent: TeamKind) -> impl Iterator<Item = &EvalRow> {
+        let team = Team::BOTH[self.spec.side_of(alg)];
+        self.eval
+            .iter()
+            .filter(move |e| e.team == team && e.opponent == opponent)
+    }
+
     /// The frozen goal difference per game of algorithm `alg` against `opponent` after
     /// `games_trained` games.
     pub fn frozen_diff(&self, alg: usize, opponent: TeamKind, games_trained: u32) -> Option<f64> {

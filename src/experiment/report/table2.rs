@@ -2,10 +2,14 @@
 //! frozen, greedy teams against a common opponent, counted the same way for both
 //! algorithms.
 //!
-//! With checkpoint evaluation the figures come from the last checkpoint (the end of
-//! training) against the reference opponent (`scripted`), from each run's `eval.csv`: per
-//! run, its counts pooled over the checkpoint's games give one value, and the table holds
-//! the mean and 95 % interval of those values over seeds:
+//! With checkpoint evaluation the figures come from the frozen teams of the last quarter of
+//! training (every checkpoint at or after three quarters of the games, the end included)
+//! against the untrained ASPL team, from each run's `eval.csv`. That is the common opponent
+//! against which both algorithms make attempts: against `scripted`, whose five robots chase
+//! every ball, the frozen teams shoot and pass a handful of times in a checkpoint's games,
+//! too few for a rate. (Without an `aspl` reference opponent, the first one is used.) Per
+//! run, its counts pooled over those checkpoints give one value, and the table holds the
+//! mean and 95 % interval of those values over seeds:
 //!
 //! - shooting success: `100 · shots_scored / shots`;
 //! - passing success: `100 · passes_completed / passes`;
@@ -46,11 +50,13 @@ pub const TABLE2_PLOT_STEM: &str = "plots/table2";
 /// What Table 2 was measured on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Table2Source {
-    /// The frozen teams of the last checkpoint against a common reference opponent.
+    /// The frozen teams of the last quarter's checkpoints against a common opponent.
     Eval {
         /// The reference opponent.
         opponent: TeamKind,
-        /// Training games before the checkpoint (all of them).
+        /// The first checkpoint pooled (games trained).
+        from_games: u32,
+        /// The last checkpoint pooled: the end of training.
         games_trained: u32,
     },
     /// No checkpoint evaluation: the last blocks of the training games.
@@ -72,12 +78,23 @@ impl Table2Source {
     }
 }
 
-/// Where the experiment's Table 2 comes from: the last checkpoint against the reference
-/// opponent when there is checkpoint evaluation, else the training games.
+/// Where the experiment's Table 2 comes from: the last quarter's checkpoints against the
+/// untrained ASPL team when there is checkpoint evaluation, else the training games.
 pub fn table2_source(m: &Manifest) -> Table2Source {
-    match reference_opponent(m) {
+    let opponent = if m.eval.opponents.contains(&TeamKind::Aspl) {
+        Some(TeamKind::Aspl)
+    } else {
+        reference_opponent(m)
+    };
+    match opponent {
         Some(opponent) if !eval_algorithms(m).is_empty() => Table2Source::Eval {
             opponent,
+            from_games: m
+                .eval
+                .checkpoints(m.games)
+                .into_iter()
+                .find(|&g| 4 * u64::from(g) >= 3 * u64::from(m.games))
+                .unwrap_or(m.games),
             games_trained: m.games,
         },
         _ => {
@@ -135,24 +152,30 @@ fn figures(
 }
 
 /// The Table 2 figures of algorithm `alg` in run `r`'s frozen evaluation against
-/// `opponent` after `games_trained` games, its counts pooled over the checkpoint's games
-/// (`None` where the run has no such row or no attempts to divide by).
+/// `opponent`, its counts pooled over the checkpoints from `from_games` to `games_trained`
+/// games trained (`None` where the run has no such row or no attempts to divide by).
 pub fn table2_eval_figures(
     r: &RunData,
     alg: usize,
     opponent: TeamKind,
+    from_games: u32,
     games_trained: u32,
 ) -> [Option<f64>; 4] {
-    let Some(e) = r.eval_row(alg, opponent, games_trained) else {
+    let rows: Vec<_> = r
+        .eval_rows(alg, opponent)
+        .filter(|e| (from_games..=games_trained).contains(&e.games_trained))
+        .collect();
+    if rows.is_empty() {
         return [None; 4];
-    };
+    }
+    let sum = |f: fn(&crate::run::EvalRow) -> u32| rows.iter().map(|e| f64::from(f(e))).sum();
     figures(
-        f64::from(e.shots),
-        f64::from(e.shots_scored),
-        f64::from(e.passes),
-        f64::from(e.passes_completed),
-        f64::from(e.collisions_own),
-        e.cycles as f64 * cycle_seconds(r) / 60.0,
+        sum(|e| e.shots),
+        sum(|e| e.shots_scored),
+        sum(|e| e.passes),
+        sum(|e| e.passes_completed),
+        sum(|e| e.collisions_own),
+        rows.iter().map(|e| e.cycles as f64).sum::<f64>() * cycle_seconds(r) / 60.0,
     )
 }
 
@@ -209,8 +232,9 @@ pub fn run_figures(r: &RunData, alg: usize, source: Table2Source) -> [Option<f64
     match source {
         Table2Source::Eval {
             opponent,
+            from_games,
             games_trained,
-        } => table2_eval_figures(r, alg, opponent, games_trained),
+        } => table2_eval_figures(r, alg, opponent, from_games, games_trained),
         Table2Source::Training { .. } => table2_figures(r, alg),
     }
 }
@@ -290,9 +314,18 @@ pub(super) fn source_words(source: Table2Source) -> String {
     match source {
         Table2Source::Eval {
             opponent,
+            from_games,
+            games_trained,
+        } if from_games == games_trained => format!(
+            "frozen teams after {games_trained} games vs {}",
+            opponent_name(opponent)
+        ),
+        Table2Source::Eval {
+            opponent,
+            from_games,
             games_trained,
         } => format!(
-            "frozen teams after {games_trained} games vs {}",
+            "frozen teams after {from_games} to {games_trained} games vs {}",
             opponent_name(opponent)
         ),
         Table2Source::Training { blocks, of } => {

@@ -266,13 +266,15 @@ fn learning_gain_and_its_verdicts_follow_the_checkpoints() {
 }
 
 #[test]
-fn table2_comes_from_the_last_checkpoint_against_scripted() {
+fn table2_comes_from_the_last_quarter_against_untrained_aspl() {
     let m = manifest(true, false);
     let r = compute_from(m.clone(), &runs(&m)).unwrap();
+    // Checkpoints 0, 2 and 4: the last quarter (from game 3 on) holds only the last one.
     assert_eq!(
         r.table2_source,
         Table2Source::Eval {
-            opponent: TeamKind::Scripted,
+            opponent: TeamKind::Aspl,
+            from_games: GAMES,
             games_trained: GAMES
         }
     );
@@ -311,7 +313,9 @@ fn table2_comes_from_the_last_checkpoint_against_scripted() {
         assert_eq!(c.verdict, Verdict::Reproduced, "{c:?}");
         assert!(
             c.measured
-                .contains("frozen teams after 4 games vs scripted")
+                .contains("frozen teams after 4 games vs untrained Q + ASPL"),
+            "{}",
+            c.measured
         );
     }
 }
@@ -476,6 +480,31 @@ fn the_same_runs_give_the_same_bytes() {
     assert_eq!(learning_gain_csv(&a), learning_gain_csv(&b));
     assert_eq!(arms_csv(&a), arms_csv(&b));
     assert_eq!(table2_csv(&a), table2_csv(&b));
+}
+
+#[test]
+fn table2_pools_the_counts_of_every_checkpoint_it_spans() {
+    let m = manifest(true, false);
+    let mut run = runs(&m).remove(0);
+    let k = run.spec.seed_index;
+    // ASPL's row at game 2 against the untrained team now scored none of its shots.
+    for e in run.eval.iter_mut() {
+        if e.kind == TeamKind::Aspl && e.opponent == TeamKind::Aspl && e.games_trained == 2 {
+            e.shots_scored = 0;
+        }
+    }
+    let one = table2_eval_figures(&run, 0, TeamKind::Aspl, GAMES, GAMES);
+    let both = table2_eval_figures(&run, 0, TeamKind::Aspl, 2, GAMES);
+    let shots = f64::from(10 + k);
+    assert_eq!(one[0], Some(100.0 * 8.0 / shots));
+    assert_eq!(both[0], Some(100.0 * 8.0 / (2.0 * shots)));
+    // Two checkpoints of one minute each: the same collisions per minute.
+    assert_eq!(one[3], both[3]);
+    assert_eq!(
+        table2_eval_figures(&run, 0, TeamKind::Random, 0, GAMES),
+        [None; 4],
+        "no rows against that opponent"
+    );
 }
 
 #[test]
