@@ -9,7 +9,8 @@ use bevy_rapier2d::rapier::prelude::*;
 
 use crate::logic::config::{SimConfig, TeamKind};
 use crate::logic::pitch::*;
-use crate::sim::{LearnControl, headless_app, play_game};
+use crate::logic::team::PerTeam;
+use crate::sim::{Learning, Session};
 
 /// One line of the benchmark.
 #[derive(Clone, Debug)]
@@ -40,12 +41,12 @@ pub fn sim_cycles_per_second(team_size: usize, games: u32, cycles: u32, seed: u6
     c.yellow.size = team_size;
     c.blue.kind = TeamKind::Aspl;
     c.yellow.kind = TeamKind::Q;
-    let mut app = headless_app(c).expect("the bench config is valid");
-    app.world_mut().resource_mut::<LearnControl>().total_games = games;
+    let mut session = Session::new(c, PerTeam::new(None, None), Learning::run(games))
+        .expect("the bench config is valid");
     let start = Instant::now();
     let mut done = 0u64;
     for _ in 0..games {
-        done += u64::from(play_game(&mut app).cycles);
+        done += u64::from(session.play_game().cycles);
     }
     done as f64 / start.elapsed().as_secs_f64()
 }

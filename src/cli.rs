@@ -10,6 +10,7 @@ use clap::{Args, Parser, Subcommand};
 use aspl_soccer::bench::bench;
 use aspl_soccer::experiment;
 use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, SimConfig, TeamKind};
+use aspl_soccer::logic::team::PerTeam;
 use aspl_soccer::run::{RunOptions, run};
 
 /// Robot soccer with Action Selection Priority Levels and Q-learning.
@@ -202,7 +203,7 @@ fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
         block: a.block,
         out: a.out,
         force: a.force,
-        load: [a.load_blue, a.load_yellow],
+        load: PerTeam::new(a.load_blue, a.load_yellow),
         learn,
         progress: !a.quiet,
         eval: a.eval.options(),

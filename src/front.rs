@@ -1,9 +1,9 @@
 //! The model behind the desktop and browser app, with no window and no pixels: it owns the
 //! running simulation and turns the panel's requests into changes of it.
 //!
-//! The simulation is the trainer's own [`headless_app`], held whole: the app's view and panel
-//! read it and send it [`UiAction`]s, so what a person watches is exactly what `train`
-//! computes for the same seed and config. A change of team size, team kind, seed or any
+//! The simulation is a [`Session`], the same handle the trainer plays on: the app's view and
+//! panel read it and send it [`UiAction`]s, which become the session's commands, so what a
+//! person watches is exactly what `train` computes for the same seed and config. A change of team size, team kind, seed or any
 //! other structural field rebuilds it (keeping each team's policy when it still fits); the
 //! weights, the rule ε's thresholds and the learning rates are copied into the running
 //! match by [`Front::sync_live`] and take effect on its next decision cycle.
@@ -14,23 +14,19 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
+use bevy::math::Vec2;
 use bevy::platform::time::Instant;
-use bevy::prelude::*;
-use bevy_rapier2d::prelude::ExternalForce;
 
-use crate::logic::aspl::{LEVELS, Level, SUBSPACE};
+pub use crate::files::text_of as file_text;
+use crate::files::{EVAL_FILE, parse_policy, text_of, write_atomic};
 use crate::logic::attempts::KickClass;
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
-use crate::logic::field::Potentials;
 use crate::logic::pitch::{Pitch, RobotId, Team};
 use crate::logic::policy::TeamPolicy;
-use crate::logic::qlearning::{beta_at, boltzmann_probs};
-use crate::run::{EvalRow, write_atomic};
-use crate::sim::{
-    AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, LearnControl,
-    Learner, MatchConfig, MatchState, Perception, Policies, PotentialField, Robot, SimControl,
-    StepEvents, headless_app, learns_in_game, pose,
-};
+use crate::logic::team::PerTeam;
+use crate::sim::metrics::EvalRow;
+use crate::sim::{BetaSchedule, GameReport, GameStats, Learning, Session, StepView};
+pub use crate::sim::{Clock, Inspection, RobotView};
 
 /// The trained policies the app starts with, gzipped policy files: `scripts/train-assets.sh`
 /// makes them with `aspl-soccer train` (ASPL blue against pure-Q yellow, 5 v 5) and they are
@@ -54,25 +50,7 @@ pub fn parse_eval_csv(text: &str) -> Result<Vec<EvalRow>, String> {
 
 /// The text of an embedded (gzipped) policy file.
 pub fn embedded_policy_text(team: Team) -> std::io::Result<String> {
-    file_text(EMBEDDED_POLICIES[team.index()])
-}
-
-/// A config or policy file's text: gzipped files (as `assets/policies/` holds) are unpacked,
-/// anything else must be UTF-8.
-pub fn file_text(bytes: &[u8]) -> std::io::Result<String> {
-    use std::io::{Error, ErrorKind, Read};
-    if bytes.starts_with(&[0x1f, 0x8b]) {
-        let mut text = String::new();
-        flate2::read::GzDecoder::new(bytes).read_to_string(&mut text)?;
-        Ok(text)
-    } else {
-        String::from_utf8(bytes.to_vec()).map_err(|e| {
-            Error::new(
-                ErrorKind::InvalidData,
-                format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
-            )
-        })
-    }
+    text_of(EMBEDDED_POLICIES[team.index()])
 }
 
 /// How fast the simulation runs against the wall clock.
@@ -179,25 +157,6 @@ pub struct Message {
     pub error: bool,
 }
 
-/// What one robot looks like this frame.
-#[derive(Clone, Debug)]
-pub struct RobotView {
-    /// Team and number.
-    pub id: RobotId,
-    /// Position (m).
-    pub pos: Vec2,
-    /// Heading (rad).
-    pub heading: f32,
-    /// The ASPL level of its current cycle.
-    pub level: Level,
-    /// Its four potentials and their vectors.
-    pub potentials: Potentials,
-    /// The drive force it applies (N), pitch coordinates.
-    pub drive: Vec2,
-    /// Whether it is in its learning phase.
-    pub learning: bool,
-}
-
 /// A kick, shown as a short-lived arrow.
 #[derive(Clone, Copy, Debug)]
 pub struct KickMark {
@@ -226,38 +185,6 @@ pub struct CollisionMark {
     pub step: u64,
 }
 
-/// The selected robot, for the inspector.
-#[derive(Clone, Debug)]
-pub struct Inspection {
-    /// Team and number.
-    pub id: RobotId,
-    /// Its team's kind.
-    pub kind: TeamKind,
-    /// The state index of its last decision.
-    pub state: u32,
-    /// The state's parts (ball distance, ball bearing, opponent distance, opponent
-    /// bearing, pitch band, teammate nearer), in the encoding's order.
-    pub parts: [u32; 6],
-    /// The potentials of its last decision.
-    pub potentials: Potentials,
-    /// Its level.
-    pub level: Level,
-    /// The chosen action inside the level's subspace (d · 5 + f).
-    pub action: usize,
-    /// The 5 × 5 Q-values of that level in that state (d rows, f columns), if the team
-    /// learns.
-    pub q: Option<[f32; SUBSPACE]>,
-    /// Updates each of those entries has had.
-    pub counts: Option<[u32; SUBSPACE]>,
-    /// The Boltzmann probabilities of those actions at the current β (for pure Q: the
-    /// share of the 200-action distribution that falls on this level's 25).
-    pub probs: Option<[f32; SUBSPACE]>,
-    /// The current β.
-    pub beta: f32,
-    /// Whether the robot learns in this game.
-    pub learning: bool,
-}
-
 /// Physics steps owed are capped at this much simulated time per frame at a fixed speed, so
 /// a slow frame does not snowball into ever longer ones.
 const MAX_OWED_S: f64 = 0.25;
@@ -273,8 +200,7 @@ pub const TRAIL_STEPS: usize = 120;
 
 /// The app's model: the running match, the panel's draft config, speed and selection.
 pub struct Front {
-    sim: App,
-    config: SimConfig,
+    session: Session,
     /// The config the panel edits. Live fields reach the match through [`Front::sync_live`];
     /// the rest on the next rebuild.
     pub draft: SimConfig,
@@ -300,7 +226,6 @@ pub struct Front {
     owed_steps: f64,
     pending_cycles: u32,
     frame: u64,
-    steps_total: u64,
 }
 
 /// The fields of a config that a running match cannot change: they decide what is spawned,
@@ -324,16 +249,13 @@ impl Front {
     /// off) is varied by the world's noise alone.
     pub fn with_embedded_policies() -> Front {
         let config = SimConfig::default();
-        let loaded = Team::BOTH.map(|t| {
-            let team = config.team(t);
+        let loaded = PerTeam::from_fn(|t| {
             let text = embedded_policy_text(t).map_err(|e| e.to_string())?;
-            TeamPolicy::from_json(&text, team.kind, team.size, &config.state, &config.learning)
-                .map_err(|e| e.to_string())
+            parse_policy(&text, &config, t).map_err(|e| e.to_string())
         });
         // A build whose embedded files no longer fit the code starts untrained, and says so.
-        let failed: Vec<String> = Team::BOTH
-            .iter()
-            .zip(&loaded)
+        let failed: Vec<String> = loaded
+            .pairs()
             .filter_map(|(t, r)| r.as_ref().err().map(|e| format!("{}: {e}", t.name())))
             .collect();
         let ok = loaded.each_ref().map(Result::is_ok);
@@ -343,7 +265,7 @@ impl Front {
         front.eval_curve = parse_eval_csv(EMBEDDED_EVAL_CSV)
             .unwrap_or_default()
             .into_iter()
-            .filter(|r| ok[r.team.index()])
+            .filter(|r| ok[r.team])
             .collect();
         if !failed.is_empty() {
             front.fail(format!(
@@ -355,12 +277,15 @@ impl Front {
     }
 
     /// A match of `config`, starting from `policies` where given (fresh tables otherwise).
-    pub fn new(config: SimConfig, policies: [Option<TeamPolicy>; 2]) -> Result<Front, ConfigError> {
-        let sim = build_sim(&config, policies)?;
+    pub fn new(
+        config: SimConfig,
+        policies: PerTeam<Option<TeamPolicy>>,
+    ) -> Result<Front, ConfigError> {
+        let draft = config.clone();
+        let session = Session::new(config, policies, live_learning())?;
         let mut front = Front {
-            sim,
-            draft: config.clone(),
-            config,
+            session,
+            draft,
             paused: false,
             speed: Speed::X1,
             selected: None,
@@ -372,7 +297,6 @@ impl Front {
             owed_steps: 0.0,
             pending_cycles: 0,
             frame: 0,
-            steps_total: 0,
         };
         front.selected = front.first_robot(Team::Blue);
         Ok(front)
@@ -380,42 +304,42 @@ impl Front {
 
     /// The config the match runs with.
     pub fn config(&self) -> &SimConfig {
-        &self.config
+        self.session.config()
     }
 
-    /// The simulation's world (read-only).
-    pub fn world(&self) -> &World {
-        self.sim.world()
+    /// The running match (read-only: the panel changes it through [`Front::apply`]).
+    pub fn session(&self) -> &Session {
+        &self.session
     }
 
     /// The match clock and score.
-    pub fn state(&self) -> &MatchState {
-        self.sim.world().resource::<MatchState>()
+    pub fn clock(&self) -> Clock {
+        self.session.clock()
     }
 
     /// The current game's statistics so far.
     pub fn game_stats(&self) -> &GameStats {
-        self.sim.world().resource::<GameStats>()
+        self.session.game_stats()
     }
 
     /// Every game finished since the match was built.
     pub fn log(&self) -> &[GameReport] {
-        &self.sim.world().resource::<GameLog>().0
+        self.session.log()
     }
 
     /// The teams' tables (`None` for teams that do not learn).
-    pub fn policies(&self) -> &[Option<TeamPolicy>; 2] {
-        &self.sim.world().resource::<Policies>().0
+    pub fn policies(&self) -> &PerTeam<Option<TeamPolicy>> {
+        self.session.policies()
     }
 
     /// Whether a team learns.
     pub fn learning(&self, team: Team) -> bool {
-        self.sim.world().resource::<LearnControl>().learning[team.index()]
+        self.session.learning(team)
     }
 
     /// The resolved pitch.
     pub fn pitch(&self) -> Pitch {
-        self.config.pitch()
+        self.session.pitch()
     }
 
     /// Frames advanced so far (the clock of the kick and collision marks).
@@ -425,14 +349,14 @@ impl Front {
 
     /// Physics steps run since the match was built.
     pub fn steps_total(&self) -> u64 {
-        self.steps_total
+        self.session.steps()
     }
 
     /// Applies one request. Failures (a bad file, an invalid config) end up in
     /// [`Front::message`], never in a panic, and leave the match as it was.
     pub fn apply(&mut self, action: UiAction) {
         match action {
-            UiAction::NewGame => self.sim.world_mut().resource_mut::<SimControl>().new_game = true,
+            UiAction::NewGame => self.session.new_game(),
             UiAction::Rebuild => {
                 self.rebuild();
             }
@@ -449,7 +373,7 @@ impl Front {
                 self.draft.seed = seed;
                 self.rebuild();
             }
-            UiAction::SetLearning(team, on) => self.set_learning(team, on),
+            UiAction::SetLearning(team, on) => self.session.set_learning(team, on),
             UiAction::SetPaused(p) => self.paused = p,
             UiAction::StepCycle => self.pending_cycles += 1,
             UiAction::SetSpeed(s) => {
@@ -470,14 +394,14 @@ impl Front {
             },
             UiAction::LoadConfigBytes(name, bytes) => self.load_config_bytes(&name, &bytes),
             UiAction::SaveConfig(path) => {
-                let r = write_atomic(&path, self.config.to_ron().as_bytes());
+                let r = write_atomic(&path, self.config().to_ron().as_bytes());
                 self.report(r.map(|()| format!("saved the config to {}", path.display())));
             }
             UiAction::LoadPolicy(team, path) => match std::fs::read(&path) {
                 Ok(bytes) => {
                     if self.load_policy_bytes(team, &path.display().to_string(), &bytes) {
                         // A policy from a run folder brings that run's checkpoint record.
-                        let rows = std::fs::read_to_string(path.with_file_name("eval.csv"))
+                        let rows = std::fs::read_to_string(path.with_file_name(EVAL_FILE))
                             .ok()
                             .and_then(|t| parse_eval_csv(&t).ok())
                             .unwrap_or_default();
@@ -500,65 +424,44 @@ impl Front {
                 None => self.fail(format!(
                     "{} is {}, which has no policy to save",
                     team.name(),
-                    self.config.team(team).kind.name()
+                    self.config().team(team).kind.name()
                 )),
             },
-            UiAction::ForgetPolicy(team) => {
-                let c = &self.config;
-                let t = c.team(team);
-                let fresh = TeamPolicy::new(t.kind, t.size, c.state.states(), &c.learning);
-                self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = fresh;
-                self.set_games_before();
-            }
+            UiAction::ForgetPolicy(team) => self.session.replace_policy(team, None),
             UiAction::Select(id) => self.selected = id,
             UiAction::SelectNext => {
                 let team = self.selected.map_or(Team::Blue, |id| id.team);
-                let size = self.config.team(team).size as u8;
+                let size = self.config().team(team).size as u8;
                 let next = self.selected.map_or(1, |id| id.number % size + 1);
                 self.selected = Some(RobotId { team, number: next });
             }
             UiAction::PlaceBall(at) => {
-                let half = Vec2::new(self.pitch().half_length(), self.pitch().half_width());
-                let at = at.clamp(-half * 0.95, half * 0.95);
-                self.sim.world_mut().resource_mut::<SimControl>().place_ball = Some(at);
+                self.session.place_ball(at);
                 self.trail.clear();
             }
-            UiAction::Drive { drive, kick } => self.drive(drive.clamp_length_max(1.0), kick),
+            UiAction::Drive { drive, kick } => {
+                self.session.drive(self.selected, drive, kick);
+            }
         }
     }
 
     /// The policy file text of a team, as `train` writes it.
     pub fn policy_json(&self, team: Team) -> Option<String> {
-        self.policies()[team.index()]
+        self.policies()[team]
             .as_ref()
-            .map(|p| p.to_json(&self.config.state))
+            .map(|p| p.to_json(&self.config().state))
     }
 
     /// Copies the draft's weights, rule ε and learning rates into the running match if the
     /// draft is valid (they take effect on the next decision cycle). Returns whether the
     /// draft also changes something that needs a rebuild.
     pub fn sync_live(&mut self) -> bool {
-        let live_changed = self.draft.potentials != self.config.potentials
-            || self.draft.rule != self.config.rule
-            || self.draft.learning != self.config.learning;
-        if live_changed {
-            let mut next = self.config.clone();
-            next.potentials = self.draft.potentials.clone();
-            next.rule = self.draft.rule.clone();
-            next.learning = crate::logic::qlearning::LearnConfig {
-                h_max: self.config.learning.h_max,
-                ..self.draft.learning.clone()
-            };
-            match next.validate() {
-                Ok(()) => {
-                    self.sim.world_mut().resource_mut::<MatchConfig>().0 = next.clone();
-                    self.config = next;
-                    self.clear_error();
-                }
-                Err(e) => self.fail(format!("not applied: {e}")),
-            }
+        match self.session.update_live(&self.draft) {
+            Ok(true) => self.clear_error(),
+            Ok(false) => {}
+            Err(e) => self.fail(format!("not applied: {e}")),
         }
-        structural(&self.draft) != structural(&self.config)
+        structural(&self.draft) != structural(self.config())
     }
 
     /// Advances the match for one frame that took `real_dt` of wall time: at a fixed speed
@@ -566,7 +469,7 @@ impl Front {
     /// the physics steps run.
     pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
         self.frame += 1;
-        let per_cycle = self.config.steps_per_cycle;
+        let per_cycle = self.config().steps_per_cycle;
         let target = if self.pending_cycles > 0 {
             let n = self.pending_cycles * per_cycle;
             self.pending_cycles = 0;
@@ -576,7 +479,7 @@ impl Front {
             self.owed_steps = 0.0;
             Some(0)
         } else if let Some(f) = self.speed.factor() {
-            let hz = f64::from(self.config.physics_hz);
+            let hz = f64::from(self.config().physics_hz);
             self.owed_steps =
                 (self.owed_steps + real_dt.as_secs_f64() * hz * f).min(MAX_OWED_S * hz * f);
             let n = self.owed_steps.floor();
@@ -594,34 +497,16 @@ impl Front {
         self.run(Some(steps), None);
     }
 
-    /// The stepping loop behind [`Front::advance`] and [`Front::run_steps`]: up to `limit`
-    /// steps (unbounded if `None`), stopping at the first cycle boundary past `deadline`.
-    /// Holds `FixedUpdate` out of the world, as [`crate::sim::play_game`] does, records
-    /// what each step leaves for the view, and expires old marks.
+    /// The stepping behind [`Front::advance`] and [`Front::run_steps`]: up to `limit` steps
+    /// (unbounded if `None`), stopping at the first cycle boundary past `deadline`, recording
+    /// what each step leaves for the view, and expiring old marks.
     fn run(&mut self, limit: Option<u32>, deadline: Option<Instant>) -> u32 {
-        let per_cycle = self.config.steps_per_cycle;
-        let mut done = 0u32;
-        let (frame, base) = (self.frame, self.steps_total);
+        let frame = self.frame;
         let (trail, kicks, collisions) = (&mut self.trail, &mut self.kicks, &mut self.collisions);
-        self.sim
-            .world_mut()
-            .schedule_scope(FixedUpdate, |world, schedule| {
-                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
-                while limit.is_none_or(|n| done < n)
-                    && !(done.is_multiple_of(per_cycle)
-                        && deadline.is_some_and(|d| Instant::now() >= d))
-                {
-                    schedule.run(world);
-                    done += 1;
-                    let at = ball
-                        .single(world)
-                        .map_or(Vec2::ZERO, |t| t.translation.truncate());
-                    let step = base + u64::from(done);
-                    record_step(world, at, frame, step, trail, kicks, collisions);
-                }
-            });
-        self.steps_total += u64::from(done);
-        let (frame, step) = (self.frame, self.steps_total);
+        let done = self.session.step_until(limit, deadline, |s| {
+            record_step(s, frame, trail, kicks, collisions);
+        });
+        let step = self.session.steps();
         self.kicks
             .retain(|k| frame - k.frame < MARK_FRAMES && step - k.step < MARK_STEPS);
         self.collisions.retain(|c| {
@@ -632,107 +517,21 @@ impl Front {
 
     /// Every robot as the view draws it, in canonical order.
     pub fn robots(&mut self) -> Vec<RobotView> {
-        let world = self.sim.world_mut();
-        let mut q = world.query::<(
-            &Robot,
-            &Transform,
-            &AsplLevel,
-            &PotentialField,
-            &ExternalForce,
-            &Learner,
-        )>();
-        let mut out: Vec<RobotView> = q
-            .iter(world)
-            .map(|(r, t, level, field, force, learner)| {
-                let (pos, heading) = pose(t);
-                RobotView {
-                    id: r.id,
-                    pos,
-                    heading,
-                    level: level.0,
-                    potentials: field.potentials,
-                    drive: force.force,
-                    learning: learner.learning,
-                }
-            })
-            .collect();
-        out.sort_by_key(|r| r.id);
-        out
+        self.session.robots()
     }
 
     /// The ball's position.
     pub fn ball(&mut self) -> Vec2 {
-        let world = self.sim.world_mut();
-        let mut q = world.query_filtered::<&Transform, With<Ball>>();
-        q.iter(world)
-            .next()
-            .map_or(Vec2::ZERO, |t| t.translation.truncate())
+        self.session.ball()
     }
 
     /// The inspector's view of robot `id`.
     pub fn inspect(&mut self, id: RobotId) -> Option<Inspection> {
-        let config = self.config.clone();
-        let pitch = config.pitch();
-        let world = self.sim.world_mut();
-        let mut q = world.query::<(
-            &Robot,
-            &Perception,
-            &PotentialField,
-            &ChosenAction,
-            &Learner,
-        )>();
-        let (perception, field, chosen, learner) = q
-            .iter(world)
-            .find(|(r, ..)| r.id == id)
-            .map(|(_, p, f, c, l)| (p.0.clone(), f.potentials, *c, l.learning))?;
-        let control = world.resource::<LearnControl>();
-        let state = world.resource::<MatchState>();
-        let beta = beta_at(
-            &config.learning,
-            control.games_before.saturating_add(state.game),
-            control.total_games,
-        );
-        let kind = config.team(id.team).kind;
-        let policy = world.resource::<Policies>().0[id.team.index()].as_ref();
-        let s = chosen.state as usize;
-        let (mut q_vals, mut counts, mut probs) = (None, None, None);
-        if let Some(policy) = policy {
-            let table = &policy.tables[policy.table_for(id.number)];
-            let (row, offset) = if kind == TeamKind::Aspl {
-                (s * LEVELS + chosen.level.index(), 0)
-            } else {
-                (s, chosen.level.index() * SUBSPACE)
-            };
-            if row < table.rows() {
-                let values = table.row(row);
-                let mut p = Vec::new();
-                boltzmann_probs(values, beta, &mut p);
-                let slice =
-                    |v: &[f32]| -> [f32; SUBSPACE] { std::array::from_fn(|i| v[offset + i]) };
-                q_vals = Some(slice(values));
-                probs = Some(slice(&p));
-                let c = table.counts(row);
-                counts = Some(std::array::from_fn(|i| c[offset + i]));
-            }
-        }
-        Some(Inspection {
-            id,
-            kind,
-            state: chosen.state,
-            parts: config.state.parts(&perception, &pitch),
-            potentials: field,
-            level: chosen.level,
-            action: chosen.action,
-            q: q_vals,
-            counts,
-            probs,
-            beta,
-            learning: learner && control.learning[id.team.index()],
-        })
+        self.session.inspect(id)
     }
 
     fn first_robot(&self, team: Team) -> Option<RobotId> {
-        (self.config.team(team).size > 0).then_some(RobotId { team, number: 1 })
+        (self.config().team(team).size > 0).then_some(RobotId { team, number: 1 })
     }
 
     /// Shows a failure in the panel.
@@ -758,37 +557,8 @@ impl Front {
         });
     }
 
-    fn set_learning(&mut self, team: Team, on: bool) {
-        let config = self.config.clone();
-        let world = self.sim.world_mut();
-        world.resource_mut::<LearnControl>().learning[team.index()] = on;
-        let game = world.resource::<MatchState>().game;
-        // The robots whose turn it is start learning now, not at the next game.
-        let mut q = world.query::<(&Robot, &mut Learner)>();
-        for (robot, mut learner) in q.iter_mut(world) {
-            if robot.id.team == team {
-                let t = config.team(team);
-                learner.learning = on
-                    && learns_in_game(
-                        t.kind,
-                        robot.id.number,
-                        t.size,
-                        game,
-                        config.learning.phase_games,
-                    );
-                if !on {
-                    learner.history.clear();
-                }
-            }
-        }
-    }
-
-    fn set_games_before(&mut self) {
-        set_games_before(self.sim.world_mut());
-    }
-
     fn load_config_bytes(&mut self, what: &str, bytes: &[u8]) {
-        match file_text(bytes) {
+        match text_of(bytes) {
             Ok(text) => self.load_config_text(&text, what),
             Err(e) => self.fail(format!("cannot read {what}: {e}")),
         }
@@ -796,7 +566,7 @@ impl Front {
 
     /// Loads a policy file's bytes into `team`; true when it replaced the team's tables.
     fn load_policy_bytes(&mut self, team: Team, what: &str, bytes: &[u8]) -> bool {
-        match file_text(bytes) {
+        match text_of(bytes) {
             Ok(text) => self.load_policy_text(team, &text, what),
             Err(e) => {
                 self.fail(format!("cannot read {what}: {e}"));
@@ -823,7 +593,7 @@ impl Front {
     /// Loads a policy file's text into `team`; true when it replaced the team's tables
     /// (whose old checkpoint record is then dropped).
     fn load_policy_text(&mut self, team: Team, text: &str, what: &str) -> bool {
-        let c = &self.config;
+        let c = self.config();
         let t = c.team(team);
         if !t.kind.learns() {
             let kind = t.kind;
@@ -833,11 +603,10 @@ impl Front {
             ));
             return false;
         }
-        match TeamPolicy::from_json(text, t.kind, t.size, &c.state, &c.learning) {
+        match parse_policy(text, c, team) {
             Ok(p) => {
                 let games = p.games_trained;
-                self.sim.world_mut().resource_mut::<Policies>().0[team.index()] = Some(p);
-                self.set_games_before();
+                self.session.replace_policy(team, Some(p));
                 self.eval_curve.retain(|r| r.team != team);
                 self.message = Some(Message {
                     text: format!("loaded {what} into {} ({games} games trained)", team.name()),
@@ -859,28 +628,26 @@ impl Front {
         // `build_sim` validates the draft: an invalid one ends in the `Err` arm below.
         let config = self.draft.clone();
         let old = self.policies().clone();
-        let keep = Team::BOTH.map(|t| {
-            let (was, now) = (self.config.team(t), config.team(t));
+        let keep = PerTeam::from_fn(|t| {
+            let (was, now) = (self.config().team(t), config.team(t));
             let fits = was.kind == now.kind
                 && (now.kind != TeamKind::Aspl || was.size == now.size)
-                && self.config.state == config.state;
-            old[t.index()].clone().filter(|_| fits)
+                && self.config().state == config.state;
+            old[t].clone().filter(|_| fits)
         });
         let kept = keep.each_ref().map(Option::is_some);
-        let learning = Team::BOTH.map(|t| self.learning(t));
-        match build_sim(&config, keep) {
-            Ok(sim) => {
-                self.sim = sim;
-                self.config = config;
-                self.eval_curve.retain(|r| kept[r.team.index()]);
+        let learning = PerTeam::from_fn(|t| self.learning(t));
+        match Session::new(config, keep, live_learning()) {
+            Ok(session) => {
+                self.session = session;
+                self.eval_curve.retain(|r| kept[r.team]);
                 self.trail.clear();
                 self.kicks.clear();
                 self.collisions.clear();
-                self.steps_total = 0;
                 for t in Team::BOTH {
-                    self.set_learning(t, learning[t.index()]);
+                    self.session.set_learning(t, learning[t]);
                 }
-                let size = |t: Team| self.config.team(t).size as u8;
+                let size = |t: Team| self.config().team(t).size as u8;
                 if self.selected.is_none_or(|id| id.number > size(id.team)) {
                     self.selected = self.first_robot(Team::Blue);
                 }
@@ -893,56 +660,27 @@ impl Front {
             }
         }
     }
+}
 
-    fn drive(&mut self, drive: Vec2, kick: bool) {
-        let Some(id) = self.selected else { return };
-        let human = self.config.team(id.team).kind == TeamKind::Human;
-        let world = self.sim.world_mut();
-        let mut q = world.query::<(&Robot, &mut HumanCommand)>();
-        for (robot, mut cmd) in q.iter_mut(world) {
-            // Only the selected robot of a human team takes the keys.
-            let mine = human && robot.id == id;
-            let next = if mine {
-                HumanCommand { drive, kick }
-            } else {
-                HumanCommand::default()
-            };
-            if *cmd != next {
-                *cmd = next;
-            }
-        }
+/// The app's learning set-up: both teams learn (the panel switches them), and β continues
+/// from where the policies' training stopped.
+fn live_learning() -> Learning {
+    Learning {
+        on: PerTeam::new(true, true),
+        schedule: BetaSchedule::ContinueTrained,
     }
 }
 
-/// The trainer's headless app for `config`, with the given policies and learning on.
-fn build_sim(config: &SimConfig, policies: [Option<TeamPolicy>; 2]) -> Result<App, ConfigError> {
-    let mut sim = headless_app(config.clone())?;
-    {
-        let world = sim.world_mut();
-        let mut have = world.resource_mut::<Policies>();
-        for (slot, p) in have.0.iter_mut().zip(policies) {
-            if p.is_some() {
-                *slot = p;
-            }
-        }
-    }
-    set_games_before(sim.world_mut());
-    Ok(sim)
-}
-
-/// Records what one physics step left for the view: the ball's trail, kicks, collisions,
-/// finished games.
+/// Records what one physics step left for the view: the ball's trail, kicks, collisions.
 fn record_step(
-    world: &World,
-    ball: Vec2,
+    s: &StepView,
     frame: u64,
-    step: u64,
     trail: &mut VecDeque<Vec2>,
     kicks: &mut VecDeque<KickMark>,
     collisions: &mut VecDeque<CollisionMark>,
 ) {
-    let events = world.resource::<StepEvents>();
-    for k in &events.kicks {
+    let step = s.step;
+    for k in s.kicks {
         kicks.push_back(KickMark {
             at: k.from,
             velocity: k.velocity,
@@ -952,7 +690,7 @@ fn record_step(
             step,
         });
     }
-    for &at in &events.collisions {
+    for &at in s.collisions {
         collisions.push_back(CollisionMark { at, frame, step });
     }
     while kicks.len() > MAX_MARKS {
@@ -961,25 +699,8 @@ fn record_step(
     while collisions.len() > MAX_MARKS {
         collisions.pop_front();
     }
-    trail.push_back(ball);
+    trail.push_back(s.ball);
     if trail.len() > TRAIL_STEPS {
         trail.pop_front();
     }
-}
-
-/// β continues from the games the policies were trained for (the most of the two teams);
-/// fresh tables follow the usual 1000-game schedule.
-fn set_games_before(world: &mut World) {
-    let trained = world
-        .resource::<Policies>()
-        .0
-        .iter()
-        .flatten()
-        .map(|p| p.games_trained)
-        .max()
-        .unwrap_or(0);
-    let mut control = world.resource_mut::<LearnControl>();
-    let trained = u32::try_from(trained).unwrap_or(u32::MAX);
-    control.games_before = trained;
-    control.total_games = if trained > 0 { trained } else { 1000 };
 }

@@ -7,7 +7,11 @@
 //!
 //! - [`logic`]: the pure maths (potentials, ε, state encoding, Q tables, Boltzmann, config).
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
-//! - [`run`]: the trainer, evaluator and benchmark that the command line drives.
+//! - [`sim::Session`]: the one handle on a running match, which every front-end below uses;
+//!   [`sim::metrics`]: what a match counts and a run reports.
+//! - [`files`]: atomic writes, gzipped or plain text, the one policy loader.
+//! - `run` (not in the browser build): the trainer and evaluator that the command line
+//!   drives.
 //! - `experiment` and `bench` (not in the browser build): the paper's study, many runs in
 //!   parallel or in shards, with its report; the benchmark against bare rapier.
 //! - [`front`]: the app's model of a running match (no window), and `app` (feature `gui`):
@@ -19,8 +23,10 @@ pub mod app;
 pub mod bench;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiment;
+pub mod files;
 pub mod front;
 pub mod logic;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 pub mod sim;
 

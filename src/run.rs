@@ -1,5 +1,5 @@
 //! The trainer and evaluator behind `aspl-soccer train` and `aspl-soccer eval`: play games on
-//! the headless app, learn (or not), and write the run folder atomically.
+//! a [`Session`], learn (or not), and write the run folder atomically ([`crate::files`]).
 //!
 //! A run folder holds `curve.csv` (one row per block of games), `summary.json` (the totals,
 //! documented in the README) and, for learning teams, `blue.policy.json` /
@@ -8,122 +8,24 @@
 //! refused unless `force` is set.
 
 use std::fs;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+pub use crate::files::RUN_FILES;
+use crate::files::{
+    CURVE_FILE, EVAL_FILE, FileError, LoadError, SUMMARY_FILE, load_policy, policy_file_name,
+    write_atomic,
+};
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
-use crate::logic::pitch::Team;
-use crate::logic::policy::{PolicyError, TeamPolicy};
-use crate::sim::{GameReport, LearnControl, Policies, TeamStats, headless_app, play_game};
-
-/// The files a finished run writes; any of them present means the folder holds results.
-pub const RUN_FILES: [&str; 5] = [
-    "curve.csv",
-    "eval.csv",
-    "summary.json",
-    "blue.policy.json",
-    "yellow.policy.json",
-];
-
-/// Frozen checkpoint evaluation (SPEC section 7): at game 0 and every `every` games of a
-/// training run, each learning team's current tables are frozen and play `games` greedy
-/// games against each reference opponent, on seeds of their own (`seed`, the same at every
-/// checkpoint, so checkpoints differ only in the tables). The world's noise makes every one
-/// of those games a different trial.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EvalOptions {
-    /// Games between checkpoints; 0 turns the evaluation off.
-    pub every: u32,
-    /// Games per checkpoint and opponent.
-    pub games: u32,
-    /// Decision cycles per evaluation game.
-    pub cycles: u32,
-    /// Seed of the evaluation games: kept apart from training seeds, and the same at every
-    /// checkpoint.
-    pub seed: u64,
-    /// The reference opponents: `scripted`, and `aspl` (an untrained ASPL team of the run's
-    /// config: its rule ε with the neutral parameters).
-    pub opponents: Vec<TeamKind>,
-}
-
-impl Default for EvalOptions {
-    fn default() -> Self {
-        EvalOptions {
-            every: 100,
-            games: 20,
-            cycles: 600,
-            seed: DEFAULT_EVAL_SEED,
-            opponents: vec![TeamKind::Scripted, TeamKind::Aspl],
-        }
-    }
-}
-
-impl EvalOptions {
-    /// No checkpoint evaluation.
-    pub fn off() -> EvalOptions {
-        EvalOptions {
-            every: 0,
-            ..EvalOptions::default()
-        }
-    }
-
-    /// The checkpoints of a run of `games` games: 0, every `every` games, and the end.
-    pub fn checkpoints(&self, games: u32) -> Vec<u32> {
-        if self.every == 0 || self.games == 0 || self.opponents.is_empty() {
-            return Vec::new();
-        }
-        let mut at: Vec<u32> = (0..=games).step_by(self.every as usize).collect();
-        if at.last() != Some(&games) {
-            at.push(games);
-        }
-        at
-    }
-}
-
-/// The default seed of evaluation games, far from the small training seeds.
-pub const DEFAULT_EVAL_SEED: u64 = 1_000_000;
-
-/// One row of `eval.csv`: a learning team's frozen tables after `games_trained` games,
-/// against one reference opponent, summed over the checkpoint's games.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct EvalRow {
-    /// Training games played before the checkpoint.
-    pub games_trained: u32,
-    /// The evaluated team's side.
-    pub team: Team,
-    /// The evaluated team's kind.
-    pub kind: TeamKind,
-    /// The reference opponent.
-    pub opponent: TeamKind,
-    /// Evaluation games played.
-    pub games: u32,
-    /// Decision cycles played.
-    pub cycles: u64,
-    /// Goals scored.
-    pub goals_for: u32,
-    /// Goals conceded.
-    pub goals_against: u32,
-    /// (goals for − goals against) / games.
-    pub goal_diff_per_game: f64,
-    /// Table 2 shots.
-    pub shots: u32,
-    /// Shots that scored.
-    pub shots_scored: u32,
-    /// Table 2 passes.
-    pub passes: u32,
-    /// Passes completed.
-    pub passes_completed: u32,
-    /// Own-team collision episodes.
-    pub collisions_own: u32,
-    /// Kicks of any kind.
-    pub kicks: u32,
-}
+use crate::logic::policy::TeamPolicy;
+use crate::logic::team::{PerTeam, Team};
+pub use crate::sim::metrics::{
+    CurveRow, DEFAULT_EVAL_SEED, EvalOptions, EvalRow, RunMode, Summary, TeamSummary, curve_row,
+};
+use crate::sim::{BetaSchedule, GameReport, Learning, Session, TeamStats};
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -138,8 +40,8 @@ pub struct RunOptions {
     pub out: PathBuf,
     /// Overwrite results already in `out`.
     pub force: bool,
-    /// Policies to start from, per team.
-    pub load: [Option<PathBuf>; 2],
+    /// Policies to start from, per team (gzipped or not).
+    pub load: PerTeam<Option<PathBuf>>,
     /// Learn (train) or play frozen, greedy policies (eval).
     pub learn: bool,
     /// Show a progress bar on stderr (it stays hidden when stderr is not a terminal).
@@ -155,170 +57,17 @@ pub enum RunError {
     #[error(transparent)]
     Config(#[from] ConfigError),
     /// A policy file could not be used.
-    #[error("cannot load {path}: {source}")]
-    Policy {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        source: PolicyError,
-    },
+    #[error(transparent)]
+    Load(#[from] LoadError),
     /// A file could not be read or written.
-    #[error("{action} {path}: {source}")]
-    Io {
-        /// What was being done.
-        action: &'static str,
-        /// The file or folder.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    File(#[from] FileError),
     /// The run folder already holds results.
     #[error("{0} already holds results ({1}); choose another --out or pass --force to overwrite")]
     OutExists(PathBuf, String),
     /// Something else about the request is wrong.
     #[error("{0}")]
     Invalid(String),
-}
-
-/// One row of `curve.csv`. Success rates are fractions of the attempts in the block, empty
-/// when the block had none.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CurveRow {
-    /// Block number, from 1.
-    pub block: u32,
-    /// Games played up to the end of the block.
-    pub games: u32,
-    /// Blue goals in the block.
-    pub blue_goals: u32,
-    /// Yellow goals in the block.
-    pub yellow_goals: u32,
-    /// Blue shots that scored / blue shots.
-    pub blue_shot_success: Option<f64>,
-    /// Yellow shots that scored / yellow shots.
-    pub yellow_shot_success: Option<f64>,
-    /// Blue passes completed / blue passes.
-    pub blue_pass_success: Option<f64>,
-    /// Yellow passes completed / yellow passes.
-    pub yellow_pass_success: Option<f64>,
-    /// Collisions between two blue robots.
-    pub blue_collisions: u32,
-    /// Collisions between two yellow robots.
-    pub yellow_collisions: u32,
-    /// Blue shots in the block.
-    pub blue_shots: u32,
-    /// Yellow shots in the block.
-    pub yellow_shots: u32,
-    /// Blue passes in the block.
-    pub blue_passes: u32,
-    /// Yellow passes in the block.
-    pub yellow_passes: u32,
-    /// All robot-robot collisions in the block.
-    pub collisions_all: u32,
-    /// States visited by the blue tables at the end of the block.
-    pub blue_states_visited: usize,
-    /// States visited by the yellow tables at the end of the block.
-    pub yellow_states_visited: usize,
-}
-
-/// A team's totals in `summary.json`: its kind and size, the counters of [`TeamStats`]
-/// (goals, shots, shots_scored, passes, passes_completed, collisions_own, levels) and the
-/// states its tables visited.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TeamSummary {
-    /// Team kind.
-    pub kind: TeamKind,
-    /// Robots.
-    pub size: usize,
-    /// The counters, summed over the run.
-    #[serde(flatten)]
-    pub stats: TeamStats,
-    /// States visited by the team's tables at the end (0 for kinds without tables).
-    pub states_visited: usize,
-}
-
-/// The whole of `summary.json`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Summary {
-    /// "train" or "eval".
-    pub mode: &'static str,
-    /// Blue totals.
-    pub blue: TeamSummary,
-    /// Yellow totals.
-    pub yellow: TeamSummary,
-    /// All robot-robot collisions.
-    pub collisions_all: u32,
-    /// Games played.
-    pub games: u32,
-    /// Decision cycles simulated.
-    pub cycles: u64,
-    /// Wall-clock seconds of the run (the one field that differs between identical runs).
-    pub wall_seconds: f64,
-    /// Decision cycles per wall-clock second.
-    pub cycles_per_second: f64,
-    /// The seed.
-    pub seed: u64,
-    /// The checkpoint evaluation (train only; `every` 0 when off).
-    pub eval: EvalOptions,
-    /// Wall-clock seconds spent in checkpoint evaluation (included in `wall_seconds`).
-    pub eval_seconds: f64,
-    /// The full config used.
-    pub config: SimConfig,
-}
-
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so
-/// readers see either the old file or the whole new one.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RunError> {
-    let io = |action, source| RunError::Io {
-        action,
-        path: path.to_path_buf(),
-        source,
-    };
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    {
-        // Closed at the end of the block, before the rename.
-        let mut f = fs::File::create(&tmp).map_err(|e| io("cannot create", e))?;
-        f.write_all(bytes).map_err(|e| io("cannot write", e))?;
-        f.sync_all().map_err(|e| io("cannot sync", e))?;
-    }
-    fs::rename(&tmp, path).map_err(|e| io("cannot rename into", e))
-}
-
-fn rate(num: u32, den: u32) -> Option<f64> {
-    (den > 0).then(|| f64::from(num) / f64::from(den))
-}
-
-/// The row of `curve.csv` for one block of games (`games`: played up to its end).
-pub fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
-    let mut t = [TeamStats::default(), TeamStats::default()];
-    let mut all = 0;
-    for r in reports {
-        for (acc, s) in t.iter_mut().zip(&r.stats.teams) {
-            acc.add(s);
-        }
-        all += r.stats.collisions_all;
-    }
-    let last = reports.last().map_or([0, 0], |r| r.states_visited);
-    let [b, y] = &t;
-    CurveRow {
-        block,
-        games,
-        blue_goals: b.goals,
-        yellow_goals: y.goals,
-        blue_shot_success: rate(b.shots_scored, b.shots),
-        yellow_shot_success: rate(y.shots_scored, y.shots),
-        blue_pass_success: rate(b.passes_completed, b.passes),
-        yellow_pass_success: rate(y.passes_completed, y.passes),
-        blue_collisions: b.collisions_own,
-        yellow_collisions: y.collisions_own,
-        blue_shots: b.shots,
-        yellow_shots: y.shots,
-        blue_passes: b.passes,
-        yellow_passes: y.passes,
-        collisions_all: all,
-        blue_states_visited: last[0],
-        yellow_states_visited: last[1],
-    }
 }
 
 /// The result of a run, also written to the run folder.
@@ -331,13 +80,13 @@ pub struct RunResult {
     /// Every game's report.
     pub games: Vec<GameReport>,
     /// The final tables of each learning team.
-    pub policies: [Option<TeamPolicy>; 2],
+    pub policies: PerTeam<Option<TeamPolicy>>,
     /// The rows written to `eval.csv` (empty without checkpoint evaluation).
     pub eval: Vec<EvalRow>,
 }
 
 /// Checks the request and loads the starting policies; touches no file.
-fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
+fn prepare(opts: &RunOptions) -> Result<PerTeam<Option<TeamPolicy>>, RunError> {
     let c = &opts.config;
     c.validate()?;
     if opts.games == 0 {
@@ -366,7 +115,7 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
             )));
         }
     }
-    let mut loaded = [None, None];
+    let mut loaded = PerTeam::new(None, None);
     for team in Team::BOTH {
         let t = c.team(team);
         if t.kind == TeamKind::Human {
@@ -375,7 +124,7 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
                 team.name()
             )));
         }
-        let Some(path) = &opts.load[team.index()] else {
+        let Some(path) = &opts.load[team] else {
             continue;
         };
         if !t.kind.learns() {
@@ -386,18 +135,7 @@ fn prepare(opts: &RunOptions) -> Result<[Option<TeamPolicy>; 2], RunError> {
                 t.kind
             )));
         }
-        let text = fs::read_to_string(path).map_err(|source| RunError::Io {
-            action: "cannot read",
-            path: path.clone(),
-            source,
-        })?;
-        let p = TeamPolicy::from_json(&text, t.kind, t.size, &c.state, &c.learning).map_err(
-            |source| RunError::Policy {
-                path: path.clone(),
-                source,
-            },
-        )?;
-        loaded[team.index()] = Some(p);
+        loaded[team] = Some(load_policy(path, c, team)?);
     }
     Ok(loaded)
 }
@@ -414,11 +152,7 @@ fn claim_out(out: &Path, force: bool) -> Result<(), RunError> {
             return Err(RunError::OutExists(out.to_path_buf(), present.join(", ")));
         }
     }
-    fs::create_dir_all(out).map_err(|source| RunError::Io {
-        action: "cannot create",
-        path: out.to_path_buf(),
-        source,
-    })
+    fs::create_dir_all(out).map_err(|e| FileError::of("cannot create", out)(e).into())
 }
 
 fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) -> TeamSummary {
@@ -456,24 +190,16 @@ fn progress_bar(opts: &RunOptions) -> ProgressBar {
 /// `bar` advances by one per game and shows the score; `on_game` is called after each game.
 fn play(
     opts: &RunOptions,
-    loaded: [Option<TeamPolicy>; 2],
+    loaded: PerTeam<Option<TeamPolicy>>,
     bar: &ProgressBar,
     on_game: &mut dyn FnMut(),
 ) -> Result<RunResult, RunError> {
     let c = &opts.config;
-    let mut app = headless_app(c.clone())?;
-    {
-        let world = app.world_mut();
-        let mut policies = world.resource_mut::<Policies>();
-        for (slot, p) in policies.0.iter_mut().zip(loaded) {
-            if p.is_some() {
-                *slot = p;
-            }
-        }
-        let mut control = world.resource_mut::<LearnControl>();
-        control.total_games = opts.games;
-        control.learning = Team::BOTH.map(|t| opts.learn && c.team(t).kind.learns());
-    }
+    let learning = Learning {
+        on: PerTeam::from_fn(|t| opts.learn && c.team(t).kind.learns()),
+        schedule: BetaSchedule::Run(opts.games),
+    };
+    let mut session = Session::new(c.clone(), loaded, learning)?;
     let start = Instant::now();
     let mut games = Vec::with_capacity(opts.games as usize);
     let mut curve = Vec::new();
@@ -488,17 +214,14 @@ fn play(
     let mut eval_rows = Vec::new();
     let mut eval_seconds = 0.0;
     let mut checkpoint =
-        |app: &bevy::app::App, done: u32, rows: &mut Vec<EvalRow>| -> Result<(), RunError> {
+        |session: &Session, done: u32, rows: &mut Vec<EvalRow>| -> Result<(), RunError> {
             if !checkpoints.contains(&done) {
                 return Ok(());
             }
             let t0 = Instant::now();
             bar.set_message(format!("evaluating the tables of game {done}"));
-            let policies = &app.world().resource::<Policies>().0;
-            for team in Team::BOTH {
-                let Some(p) = &policies[team.index()] else {
-                    continue;
-                };
+            for (team, p) in session.policies().pairs() {
+                let Some(p) = p else { continue };
                 for &opponent in &opts.eval.opponents {
                     rows.push(evaluate(c, team, p, opponent, done, &opts.eval)?);
                 }
@@ -506,9 +229,9 @@ fn play(
             eval_seconds += t0.elapsed().as_secs_f64();
             Ok(())
         };
-    checkpoint(&app, 0, &mut eval_rows)?;
+    checkpoint(&session, 0, &mut eval_rows)?;
     for g in 0..opts.games {
-        let report = play_game(&mut app);
+        let report = session.play_game();
         for (acc, s) in totals.iter_mut().zip(&report.stats.teams) {
             acc.add(s);
         }
@@ -527,18 +250,24 @@ fn play(
             totals[1].goals,
             cycles as f64 / secs
         ));
-        checkpoint(&app, done, &mut eval_rows)?;
+        checkpoint(&session, done, &mut eval_rows)?;
         bar.inc(1);
         on_game();
     }
     bar.finish_and_clear();
     let wall_seconds = start.elapsed().as_secs_f64();
-    let policies = app.world().resource::<Policies>().0.clone();
-    let states = [0, 1].map(|i| policies[i].as_ref().map_or(0, TeamPolicy::states_visited));
+    let policies = session.policies().clone();
+    let states = policies
+        .each_ref()
+        .map(|p| p.as_ref().map_or(0, TeamPolicy::states_visited));
     let summary = Summary {
-        mode: if opts.learn { "train" } else { "eval" },
-        blue: team_summary(c, Team::Blue, &totals[0], states[0]),
-        yellow: team_summary(c, Team::Yellow, &totals[1], states[1]),
+        mode: if opts.learn {
+            RunMode::Train
+        } else {
+            RunMode::Eval
+        },
+        blue: team_summary(c, Team::Blue, &totals[0], states[Team::Blue]),
+        yellow: team_summary(c, Team::Yellow, &totals[1], states[Team::Yellow]),
         collisions_all,
         games: opts.games,
         cycles,
@@ -582,18 +311,15 @@ pub fn evaluate(
     c.cycles_per_game = e.cycles;
     c.team_mut(team.opponent()).kind = opponent;
     c.team_mut(team.opponent()).size = config.team(team).size;
-    let mut app = headless_app(c)?;
-    {
-        let world = app.world_mut();
-        // The opponent keeps the fresh (untrained) tables the app starts with.
-        world.resource_mut::<Policies>().0[team.index()] = Some(policy.clone());
-        world.resource_mut::<LearnControl>().learning = [false, false];
-    }
+    // The opponent keeps the fresh (untrained) tables a session starts with.
+    let mut policies = PerTeam::new(None, None);
+    policies[team] = Some(policy.clone());
+    let mut session = Session::new(c, policies, Learning::frozen())?;
     let mut own = TeamStats::default();
     let mut against = 0;
     let mut cycles = 0;
     for _ in 0..e.games {
-        let r = play_game(&mut app);
+        let r = session.play_game();
         own.add(&r.stats.teams[team.index()]);
         against += r.stats.teams[team.opponent().index()].goals;
         cycles += u64::from(r.cycles);
@@ -642,7 +368,7 @@ pub fn run_with_progress(
     let csv_bytes = csv_out
         .into_inner()
         .map_err(|e| RunError::Invalid(format!("curve.csv: {e}")))?;
-    write_atomic(&opts.out.join("curve.csv"), &csv_bytes)?;
+    write_atomic(&opts.out.join(CURVE_FILE), &csv_bytes)?;
     if !result.eval.is_empty() {
         let mut out = csv::Writer::from_writer(Vec::new());
         for row in &result.eval {
@@ -652,17 +378,17 @@ pub fn run_with_progress(
         let bytes = out
             .into_inner()
             .map_err(|e| RunError::Invalid(format!("eval.csv: {e}")))?;
-        write_atomic(&opts.out.join("eval.csv"), &bytes)?;
+        write_atomic(&opts.out.join(EVAL_FILE), &bytes)?;
     }
     if opts.learn {
-        for team in Team::BOTH {
-            if let Some(p) = &result.policies[team.index()] {
-                let path = opts.out.join(format!("{}.policy.json", team.name()));
+        for (team, p) in result.policies.pairs() {
+            if let Some(p) = p {
+                let path = opts.out.join(policy_file_name(team));
                 write_atomic(&path, p.to_json(&opts.config.state).as_bytes())?;
             }
         }
     }
     let json = serde_json::to_string_pretty(&result.summary).expect("a summary always serializes");
-    write_atomic(&opts.out.join("summary.json"), json.as_bytes())?;
+    write_atomic(&opts.out.join(SUMMARY_FILE), json.as_bytes())?;
     Ok(result)
 }

@@ -9,7 +9,8 @@ use std::time::Duration;
 use aspl_soccer::front::{Front, Speed, UiAction};
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
 use aspl_soccer::logic::pitch::{RobotId, Team};
-use aspl_soccer::sim::{MatchConfig, headless_app, play_game};
+use aspl_soccer::logic::team::PerTeam;
+use aspl_soccer::sim::{Learning, Session};
 use bevy::prelude::Vec2;
 
 fn small() -> SimConfig {
@@ -17,7 +18,7 @@ fn small() -> SimConfig {
 }
 
 fn front() -> Front {
-    Front::new(small(), [None, None]).unwrap()
+    Front::new(small(), PerTeam::new(None, None)).unwrap()
 }
 
 fn error_text(f: &Front) -> String {
@@ -32,7 +33,7 @@ fn a_weight_slider_reaches_the_running_match_at_the_next_cycle() {
     let mut b = front();
     b.draft.potentials.ball = 2.0;
     b.sync_live();
-    assert_eq!(b.world().resource::<MatchConfig>().0.potentials.ball, 2.0);
+    assert_eq!(b.session().config().potentials.ball, 2.0);
     assert_eq!(b.config().potentials.ball, 2.0);
     // One decision cycle later, every robot's ball attraction is twice as strong.
     a.apply(UiAction::StepCycle);
@@ -84,16 +85,16 @@ fn switching_a_team_kind_rebuilds_and_keeps_the_other_policy() {
     let mut f = front();
     // Past the first game's end, a trial end that backs up.
     f.run_steps(1300);
-    let blue = f.policies()[0].clone().unwrap();
+    let blue = f.policies()[Team::Blue].clone().unwrap();
     assert!(blue.states_visited() > 0);
     f.apply(UiAction::SetKind(Team::Yellow, TeamKind::Scripted));
     assert_eq!(f.config().yellow.kind, TeamKind::Scripted);
-    assert!(f.policies()[1].is_none());
-    assert_eq!(f.policies()[0].as_ref(), Some(&blue));
-    assert_eq!(f.state().step, 0);
+    assert!(f.policies()[Team::Yellow].is_none());
+    assert_eq!(f.policies()[Team::Blue].as_ref(), Some(&blue));
+    assert_eq!(f.clock().step, 0);
     // A new kind for blue starts from fresh tables of that kind.
     f.apply(UiAction::SetKind(Team::Blue, TeamKind::Q));
-    let q = f.policies()[0].as_ref().unwrap();
+    let q = f.policies()[Team::Blue].as_ref().unwrap();
     assert_eq!(q.kind, TeamKind::Q);
     assert_eq!(q.states_visited(), 0);
 }
@@ -146,14 +147,14 @@ fn bad_files_end_in_a_message_and_leave_the_match_alone() {
 
     assert_eq!(f.policies(), &before);
     assert_eq!(f.config(), &config);
-    assert!(f.state().step > 0, "the match was not rebuilt");
+    assert!(f.clock().step > 0, "the match was not rebuilt");
 
     // A good file loads.
     f.apply(UiAction::ForgetPolicy(Team::Blue));
-    assert_ne!(f.policies()[0], before[0]);
+    assert_ne!(f.policies()[Team::Blue], before[Team::Blue]);
     f.apply(UiAction::LoadPolicy(Team::Blue, good));
     assert!(!f.message.as_ref().unwrap().error, "{:?}", f.message);
-    assert_eq!(f.policies()[0], before[0]);
+    assert_eq!(f.policies()[Team::Blue], before[Team::Blue]);
 }
 
 #[test]
@@ -164,7 +165,7 @@ fn a_saved_config_loads_back() {
     f.draft.rule.thresholds.shoot_ar_g = 2.5;
     f.sync_live();
     f.apply(UiAction::SaveConfig(path.clone()));
-    let mut g = Front::new(SimConfig::default(), [None, None]).unwrap();
+    let mut g = Front::new(SimConfig::default(), PerTeam::new(None, None)).unwrap();
     // An earlier failure does not outlive a good load.
     g.apply(UiAction::LoadConfigBytes(
         "bad.ron".into(),
@@ -180,9 +181,10 @@ fn a_saved_config_loads_back() {
 #[test]
 fn the_app_plays_the_trainers_game() {
     let config = small();
-    let mut trainer = headless_app(config.clone()).unwrap();
-    let report = play_game(&mut trainer);
-    let mut f = Front::new(config.clone(), [None, None]).unwrap();
+    let mut trainer =
+        Session::new(config.clone(), PerTeam::default(), Learning::run(1000)).unwrap();
+    let report = trainer.play_game();
+    let mut f = Front::new(config.clone(), PerTeam::new(None, None)).unwrap();
     let steps = config.cycles_per_game * config.steps_per_cycle;
     // In uneven frames, as a window would run them.
     let mut done = 0;
@@ -248,7 +250,7 @@ fn a_human_drives_the_selected_robot_and_the_mouse_places_the_ball() {
 #[test]
 fn the_app_starts_on_the_embedded_trained_policies_learning_on() {
     let mut f = Front::with_embedded_policies();
-    let [blue, yellow] = f.policies().clone();
+    let [blue, yellow] = f.policies().clone().0;
     let (blue, yellow) = (blue.unwrap(), yellow.unwrap());
     assert_eq!((blue.kind, yellow.kind), (TeamKind::Aspl, TeamKind::Q));
     assert!(blue.games_trained >= 100 && blue.states_visited() > 100);
@@ -282,7 +284,7 @@ fn the_app_starts_on_the_embedded_trained_policies_learning_on() {
 #[test]
 fn policy_files_may_be_gzipped_and_bad_bytes_are_named() {
     use aspl_soccer::front::EMBEDDED_POLICIES;
-    let mut f = Front::new(SimConfig::default(), [None, None]).unwrap();
+    let mut f = Front::new(SimConfig::default(), PerTeam::new(None, None)).unwrap();
     let gz = EMBEDDED_POLICIES[0].to_vec();
     f.apply(UiAction::LoadPolicyBytes(
         Team::Blue,
@@ -290,7 +292,7 @@ fn policy_files_may_be_gzipped_and_bad_bytes_are_named() {
         gz.clone(),
     ));
     assert!(!f.message.as_ref().unwrap().error, "{:?}", f.message);
-    let trained = f.policies()[0].as_ref().unwrap().games_trained;
+    let trained = f.policies()[Team::Blue].as_ref().unwrap().games_trained;
     assert!(trained >= 100, "{trained}");
 
     let before = f.policies().clone();
@@ -320,7 +322,7 @@ fn the_eval_plot_follows_the_policies_on_the_pitch() {
     for team in Team::BOTH {
         let rows: Vec<_> = f.eval_curve.iter().filter(|r| r.team == team).collect();
         assert!(rows.iter().any(|r| r.games_trained == 0), "{team:?}");
-        let trained = f.policies()[team.index()].as_ref().unwrap().games_trained;
+        let trained = f.policies()[team].as_ref().unwrap().games_trained;
         assert!(
             rows.iter().any(|r| u64::from(r.games_trained) == trained),
             "{team:?}: a checkpoint at the end of its {trained} games"

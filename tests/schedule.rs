@@ -4,8 +4,10 @@ mod common;
 
 use aspl_soccer::logic::config::TeamKind;
 use aspl_soccer::logic::pitch::Team;
+use aspl_soccer::logic::team::PerTeam;
 use aspl_soccer::sim::{
-    Ball, GameStats, MatchPitch, MatchState, Policies, Robot, StepEvents, headless_app, step,
+    Ball, GameStats, Learning, MatchPitch, MatchState, Policies, Robot, Session, StepEvents,
+    headless_app, step,
 };
 use bevy::prelude::*;
 use bevy_rapier2d::prelude::Velocity;
@@ -67,8 +69,8 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
     assert_eq!(app.world().resource::<GameStats>().teams[0].goals, 1);
     // The backup used R = +1 for the scorers and -1 for the others.
     let policies = app.world().resource::<Policies>();
-    let blue = &policies.0[0].as_ref().unwrap().tables[0];
-    let yellow = &policies.0[1].as_ref().unwrap().tables[0];
+    let blue = &policies.0[Team::Blue].as_ref().unwrap().tables[0];
+    let yellow = &policies.0[Team::Yellow].as_ref().unwrap().tables[0];
     let values = |t: &aspl_soccer::logic::qlearning::QTable| -> Vec<f32> {
         t.visited_rows()
             .flat_map(|(_, r)| r.to_vec())
@@ -86,25 +88,27 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
     );
 }
 
+/// A session as `headless_app` sets it up: both teams learning over 1000 games.
+fn session(c: aspl_soccer::SimConfig) -> Session {
+    Session::new(c, PerTeam::default(), Learning::run(1000)).unwrap()
+}
+
 #[test]
 fn a_game_ends_after_its_cycles_with_a_time_out_trial() {
-    let mut app =
-        headless_app(common::config(1, TeamKind::Random, TeamKind::Random, 50, 3)).unwrap();
-    let r = aspl_soccer::sim::play_game(&mut app);
+    let mut s = session(common::config(1, TeamKind::Random, TeamKind::Random, 50, 3));
+    let r = s.play_game();
     assert_eq!(r.cycles, 50);
-    let state = app.world().resource::<MatchState>();
-    assert!(state.game_over);
-    assert_eq!(state.step, 300, "6 physics steps per decision cycle");
+    assert_eq!(s.clock().step, 300, "6 physics steps per decision cycle");
+    assert_eq!(s.steps(), 300);
     // The next game starts from zero.
-    let r2 = aspl_soccer::sim::play_game(&mut app);
+    let r2 = s.play_game();
     assert_eq!((r2.game, r2.cycles), (1, 50));
 }
 
 #[test]
 fn every_team_size_from_1_to_11_runs() {
     for n in [1, 2, 4, 7, 11] {
-        let mut app = headless_app(common::config(n, TeamKind::Aspl, TeamKind::Q, 20, 5)).unwrap();
-        let r = aspl_soccer::sim::play_game(&mut app);
+        let r = session(common::config(n, TeamKind::Aspl, TeamKind::Q, 20, 5)).play_game();
         let decisions: u64 = r.stats.teams.iter().flat_map(|t| t.levels).sum();
         assert_eq!(
             decisions,
@@ -152,16 +156,15 @@ fn the_simulation_lives_in_fixed_update_only() {
         let n = schedules.get(label).map_or(0, |s| s.systems_len());
         assert!(
             n <= allowed,
-            "{label:?} has {n} systems, which play_game would skip"
+            "{label:?} has {n} systems, which Session's loop would skip"
         );
     }
 }
 
 #[test]
-fn play_game_equals_stepping_one_by_one() {
+fn sessions_loop_equals_stepping_one_by_one() {
     let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 100, 6);
-    let mut a = headless_app(c.clone()).unwrap();
-    let fast = aspl_soccer::sim::play_game(&mut a);
+    let fast = session(c.clone()).play_game();
     let mut b = headless_app(c).unwrap();
     loop {
         step(&mut b);

@@ -439,7 +439,7 @@ fn save_screenshot(captured: On<ScreenshotCaptured>, mut capture: ResMut<Capture
                 .write_header()
                 .and_then(|mut w| w.write_image_data(rgb.as_raw()))
                 .map_err(|e| format!("screenshot: {e}"))?;
-            crate::run::write_atomic(&path, &bytes).map_err(|e| e.to_string())
+            crate::files::write_atomic(&path, &bytes).map_err(|e| e.to_string())
         });
     if result.is_ok() {
         info!("saved {}", path.display());

@@ -9,11 +9,12 @@ use egui_plot::{Bar, BarChart, Legend, Line, Plot, PlotPoints};
 use super::input::{HelpOpen, KEYS};
 use super::view::{level_color, team_color};
 use super::{FrameStats, Overlays, PanelWidth, ViewCache};
+use crate::files::POLICY_FILES;
 use crate::front::{Front, Speed, UiAction};
 use crate::logic::aspl::{DP, FP, LEVELS, Level};
 use crate::logic::config::TeamKind;
 use crate::logic::pitch::Team;
-use crate::run::{CurveRow, curve_row};
+use crate::sim::metrics::{CurveRow, curve_row};
 
 /// Team sizes the panel offers.
 const TEAM_SIZES: [usize; 4] = [1, 3, 5, 11];
@@ -40,7 +41,7 @@ impl Default for PanelState {
     fn default() -> Self {
         PanelState {
             config_path: "aspl-soccer.ron".into(),
-            policy_paths: ["blue.policy.json".into(), "yellow.policy.json".into()],
+            policy_paths: POLICY_FILES.0.map(Into::into),
             seed_text: String::new(),
         }
     }
@@ -117,7 +118,7 @@ fn panel(
 }
 
 fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut HelpOpen) {
-    let s = front.state().clone();
+    let s = front.clock();
     let c = front.config().clone();
     ui.horizontal(|ui| {
         ui.heading("aspl-soccer");
@@ -128,12 +129,12 @@ fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut H
     ui.horizontal(|ui| {
         ui.colored_label(
             to_egui(team_color(Team::Blue)),
-            format!("Blue ({}) {}", c.blue.kind, s.score[0]),
+            format!("Blue ({}) {}", c.blue.kind, s.score[Team::Blue]),
         );
         ui.label(":");
         ui.colored_label(
             to_egui(team_color(Team::Yellow)),
-            format!("{} ({}) Yellow", s.score[1], c.yellow.kind),
+            format!("{} ({}) Yellow", s.score[Team::Yellow], c.yellow.kind),
         );
     });
     ui.label(format!(

@@ -52,8 +52,7 @@ impl FileKind {
     pub fn file_name(self) -> &'static str {
         match self {
             FileKind::Config => "aspl-soccer.ron",
-            FileKind::Policy(Team::Blue) => "blue.policy.json",
-            FileKind::Policy(Team::Yellow) => "yellow.policy.json",
+            FileKind::Policy(team) => crate::files::policy_file_name(team),
         }
     }
 

@@ -14,7 +14,7 @@ use super::{
     ExperimentError, Manifest, RunState, Timing, claim_experiment_dir, clear_unfinished, file_err,
     io_err, run_dir, run_state,
 };
-use crate::run::{RUN_FILES, write_atomic};
+use crate::files::{RUN_FILES, write_atomic};
 
 /// What `merge` did.
 #[derive(Clone, Debug)]

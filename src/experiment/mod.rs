@@ -31,8 +31,10 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::files::{FileError, write_atomic};
 use crate::logic::config::{ConfigError, MAX_TEAM_SIZE, SimConfig, TeamKind};
-use crate::run::{EvalOptions, RUN_FILES, RunError, RunOptions, run_with_progress, write_atomic};
+use crate::logic::team::PerTeam;
+use crate::run::{EvalOptions, RUN_FILES, RunError, RunOptions, run_with_progress};
 
 /// The manifest's file name in an experiment folder.
 pub const MANIFEST_FILE: &str = "experiment.json";
@@ -72,6 +74,9 @@ pub enum ExperimentError {
         /// The error (not a `source`: the message already holds it).
         error: std::io::Error,
     },
+    /// A file could not be written.
+    #[error(transparent)]
+    Write(#[from] FileError),
     /// Something about the request is wrong.
     #[error("{0}")]
     Invalid(String),
@@ -428,7 +433,7 @@ impl Manifest {
             block: self.block,
             out: run_dir(out, self, r),
             force: false,
-            load: [None, None],
+            load: PerTeam::new(None, None),
             learn: true,
             progress: false,
             eval: self.eval.clone(),

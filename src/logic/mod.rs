@@ -10,3 +10,4 @@ pub mod field;
 pub mod pitch;
 pub mod policy;
 pub mod qlearning;
+pub mod team;

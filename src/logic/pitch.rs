@@ -1,4 +1,4 @@
-//! Pitch geometry, body constants, teams and formations, in SI units (m, kg, s, rad).
+//! Pitch geometry, body constants and formations (the teams are in [`super::team`]), in SI units (m, kg, s, rad).
 //!
 //! The world follows SPEC section 1 (FIRA MiroSot): a walled pitch with chamfered corners and
 //! goal pockets behind the goal lines. Blue defends the goal at negative x and attacks +x;
@@ -41,59 +41,7 @@ pub const ROBOT_FRICTION: f32 = 0.3;
 /// Angular damping of the robots (1/s).
 pub const ROBOT_ANGULAR_DAMPING: f32 = 5.0;
 
-/// One of the two sides. MiroSot marks teams by their colour patches.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Team {
-    /// Defends the goal at negative x, attacks +x.
-    Blue,
-    /// Defends the goal at positive x, attacks -x.
-    Yellow,
-}
-
-impl Team {
-    /// Both teams, Blue first: the canonical iteration order everywhere.
-    pub const BOTH: [Team; 2] = [Team::Blue, Team::Yellow];
-
-    /// +1 if this team attacks +x, -1 otherwise.
-    pub fn attack_sign(self) -> f32 {
-        match self {
-            Team::Blue => 1.0,
-            Team::Yellow => -1.0,
-        }
-    }
-
-    /// The other team.
-    pub fn opponent(self) -> Team {
-        match self {
-            Team::Blue => Team::Yellow,
-            Team::Yellow => Team::Blue,
-        }
-    }
-
-    /// 0 for Blue, 1 for Yellow: index into per-team arrays.
-    pub fn index(self) -> usize {
-        self as usize
-    }
-
-    /// Lower-case name, as used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Team::Blue => "blue",
-            Team::Yellow => "yellow",
-        }
-    }
-}
-
-/// Stable identity of a robot: its team and its shirt number (1-based).
-/// Learned tables are keyed by this, never by an ECS entity.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub struct RobotId {
-    /// The robot's team.
-    pub team: Team,
-    /// Shirt number, 1 to team size.
-    pub number: u8,
-}
+pub use super::team::{RobotId, Team};
 
 /// The named pitch sizes of SPEC section 1, or a custom one.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

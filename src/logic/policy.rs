@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::aspl::{ALL_ACTIONS, LEVELS, NEUTRAL_ACTION, SUBSPACE};
+use super::aspl::{ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE};
 use super::config::TeamKind;
 use super::discretize::StateEncoding;
 use super::qlearning::{LearnConfig, QTable};
@@ -17,6 +17,32 @@ use super::qlearning::{LearnConfig, QTable};
 pub const POLICY_FORMAT: &str = "aspl-soccer-policy";
 /// The current policy file version.
 pub const POLICY_VERSION: u32 = 1;
+
+/// Where a level's 25 actions sit in a table: the row, and the first of their columns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RowAt {
+    /// The row.
+    pub row: usize,
+    /// The column of the level's first action (d = 0, f = 0).
+    pub offset: usize,
+}
+
+/// The Q-row layout, in one place: an ASPL table has a row per (state, level), `state · 8 +
+/// level`, of the level's 25 actions; the pure-Q table a row per state of all 200 actions,
+/// the level's 25 from column `level · 25`.
+pub fn row_of(kind: TeamKind, state: u32, level: Level) -> RowAt {
+    if kind == TeamKind::Aspl {
+        RowAt {
+            row: state as usize * LEVELS + level.index(),
+            offset: 0,
+        }
+    } else {
+        RowAt {
+            row: state as usize,
+            offset: level.index() * SUBSPACE,
+        }
+    }
+}
 
 /// The learned tables of one team.
 #[derive(Clone, Debug, PartialEq)]
@@ -86,6 +112,11 @@ impl TeamPolicy {
     pub fn states_visited(&self) -> usize {
         let rps = self.rows_per_state();
         self.tables.iter().map(|t| t.states_visited(rps)).sum()
+    }
+
+    /// Where the entries of `level` in state `state` sit in this policy's tables.
+    pub fn row_of(&self, state: u32, level: Level) -> RowAt {
+        row_of(self.kind, state, level)
     }
 
     /// The table robot `number` (1-based) reads and writes.

@@ -9,10 +9,11 @@ use super::{
     Perception, Policies, PotentialField, Robot, RobotRng, SimSystems,
 };
 use crate::logic::aspl::{
-    ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context, select_level,
+    ALL_ACTIONS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context, select_level,
 };
 use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
+use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
     AsplTable, History, HistoryEntry, QTable, beta_at, boltzmann_sample, greedy_tried,
 };
@@ -137,19 +138,19 @@ fn choose_actions(
             stats.teams[team.index()].levels[chosen.level.index()] += 1;
             continue;
         }
-        let policy = policies.0[team.index()].as_ref();
-        let learning = learner.learning && control.learning[team.index()];
+        let policy = policies.0[team].as_ref();
+        let learning = learner.learning && control.learning[team];
         let (lvl, action) = match kind {
             TeamKind::Aspl => {
                 let Some(policy) = policy else { continue };
                 let table = &policy.tables[policy.table_for(robot.id.number)];
-                let row = s as usize * LEVELS + level.index();
+                let row = row_of(kind, s, level.0).row;
                 // Unseen states and actions fall back to the level's neutral parameters.
                 let a = choose_in_row(
                     table,
                     row,
                     learning,
-                    all_histories && control.learning[team.index()],
+                    all_histories && control.learning[team],
                     beta,
                     pessimism,
                     Some(NEUTRAL_ACTION),
@@ -166,7 +167,7 @@ fn choose_actions(
                 // Unseen states pick uniformly at random (SPEC 6).
                 let u = choose_in_row(
                     table,
-                    s as usize,
+                    row_of(kind, s, level.0).row,
                     learning,
                     false,
                     beta,

@@ -43,8 +43,8 @@ fn learn_at_trial_end(
         let feeds =
             learner.learning || (all_histories && config.team(id.team).kind == TeamKind::Aspl);
         if feeds
-            && control.learning[id.team.index()]
-            && let Some(policy) = policies.0[id.team.index()].as_mut()
+            && control.learning[id.team]
+            && let Some(policy) = policies.0[id.team].as_mut()
         {
             let t = policy.table_for(id.number);
             backup(
@@ -68,14 +68,18 @@ fn log_finished_game(
     if !state.game_over {
         return;
     }
-    for (i, p) in policies.0.iter_mut().enumerate() {
+    for (team, p) in policies.0.pairs_mut() {
         if let Some(p) = p
-            && control.learning[i]
+            && control.learning[team]
         {
             p.games_trained += 1;
         }
     }
-    let states_visited = [0, 1].map(|i| policies.0[i].as_ref().map_or(0, |p| p.states_visited()));
+    let states_visited = policies
+        .0
+        .each_ref()
+        .map(|p| p.as_ref().map_or(0, |p| p.states_visited()))
+        .0;
     log.0.push(GameReport {
         game: state.game,
         cycles: state.cycle,

@@ -16,14 +16,17 @@ use crate::logic::config::{ConfigError, SimConfig};
 mod actuation;
 mod decision;
 mod learning;
+pub mod metrics;
 mod physics;
 mod referee;
 mod sensing;
+mod session;
 mod spawn;
 mod world;
 
 pub use referee::learns_in_game;
 pub use sensing::pose;
+pub use session::*;
 pub use world::*;
 
 /// One simulation step, in order. Rapier steps inside [`SimSystems::Physics`]. The four
@@ -107,8 +110,9 @@ pub fn is_decision_step(state: Res<MatchState>) -> bool {
     state.decision_step
 }
 
-/// A windowless app that simulates `config`. Step it with [`step`] (one physics step) or
-/// [`play_game`]; every schedule it runs uses the single-threaded executor, since a small
+/// A windowless app that simulates `config`: what a [`Session`] holds. Outside `sim/` only
+/// the tests of the schedule itself use it directly, with [`step`]; every schedule it runs
+/// uses the single-threaded executor, since a small
 /// world's step costs less than waking worker threads. Independent games run in parallel
 /// in separate apps instead.
 pub fn headless_app(config: SimConfig) -> Result<App, ConfigError> {
@@ -144,32 +148,8 @@ pub fn headless_app(config: SimConfig) -> Result<App, ConfigError> {
     Ok(app)
 }
 
-/// Runs exactly one physics step of the simulation.
+/// Runs exactly one physics step of the simulation, through the whole fixed main loop (the
+/// schedule tests compare it with [`Session`]'s loop, which runs `FixedUpdate` alone).
 pub fn step(app: &mut App) {
     app.world_mut().run_schedule(FixedMain);
-}
-
-/// Steps until the current game ends and returns its report. The next step starts a new
-/// game (kick-off, learners of the next phase).
-///
-/// The same steps as [`step`], without its per-step cost of taking five schedules out of
-/// the world and putting them back: every system of the simulation lives in `FixedUpdate`
-/// (a test checks that the other fixed schedules are empty), so the loop holds that one
-/// schedule out of the world for the whole game.
-pub fn play_game(app: &mut App) -> GameReport {
-    app.world_mut()
-        .schedule_scope(FixedUpdate, |world, schedule| {
-            loop {
-                schedule.run(world);
-                if world.resource::<MatchState>().game_over {
-                    break;
-                }
-            }
-        });
-    app.world()
-        .resource::<GameLog>()
-        .0
-        .last()
-        .cloned()
-        .expect("a finished game is logged")
 }

@@ -12,7 +12,7 @@ use super::{
     MatchState, Robot, SimControl, SimSystems, StepEvents, TrialEnd,
 };
 use crate::logic::attempts::{Outcome, classify_kick};
-use crate::logic::config::TeamKind;
+use crate::logic::config::{SimConfig, TeamKind};
 use crate::logic::pitch::RobotId;
 
 pub(super) fn plugin(app: &mut App) {
@@ -80,6 +80,20 @@ pub fn learns_in_game(
     }
 }
 
+/// Whether robot `id` learns in game `game`: learning is on for its team and it is the
+/// robot's turn ([`learns_in_game`]).
+pub(super) fn learner_on(config: &SimConfig, learn: &LearnControl, id: RobotId, game: u32) -> bool {
+    let team = config.team(id.team);
+    learn.learning[id.team]
+        && learns_in_game(
+            team.kind,
+            id.number,
+            team.size,
+            game,
+            config.learning.phase_games,
+        )
+}
+
 fn apply_control(
     config: Res<MatchConfig>,
     mut control: ResMut<SimControl>,
@@ -117,16 +131,8 @@ fn apply_control(
         *stats = GameStats::default();
         *tracker = BallTracker::default();
         for (robot, .., mut learner, _) in &mut robots {
-            let team = config.team(robot.id.team);
             learner.history.clear();
-            learner.learning = learn.learning[robot.id.team.index()]
-                && learns_in_game(
-                    team.kind,
-                    robot.id.number,
-                    team.size,
-                    game,
-                    config.learning.phase_games,
-                );
+            learner.learning = learner_on(&config, &learn, robot.id, game);
         }
         control.new_game = false;
         control.kick_off = true;

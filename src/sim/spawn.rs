@@ -15,11 +15,12 @@ use crate::logic::config::SimConfig;
 use crate::logic::pitch::*;
 use crate::logic::policy::TeamPolicy;
 use crate::logic::qlearning::History;
+use crate::logic::team::PerTeam;
 
 pub(super) fn plugin(app: &mut App) {
     let config = app.world().resource::<MatchConfig>().0.clone();
     let pitch = config.pitch();
-    let policies = Team::BOTH.map(|t| {
+    let policies = PerTeam::from_fn(|t| {
         let team = config.team(t);
         TeamPolicy::new(
             team.kind,

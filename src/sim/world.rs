@@ -1,17 +1,19 @@
-//! The components and resources of the simulation: what a front end may read, and the one
-//! resource ([`SimControl`]) it may write.
+//! The components and resources of the simulation, its own: outside `sim/` a match is
+//! reached only through [`super::Session`].
 
 use bevy::prelude::*;
 use rand::rngs::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 
-use crate::logic::aspl::{LEVELS, Level, NEUTRAL_ACTION, RuleContext};
+use crate::logic::aspl::{Level, NEUTRAL_ACTION, RuleContext};
 use crate::logic::attempts::{AttemptTracker, ContactEpisodes, KickClass};
 use crate::logic::config::SimConfig;
 use crate::logic::field::{LocalView, Potentials};
 use crate::logic::pitch::{Pitch, RobotId, Team};
 use crate::logic::policy::TeamPolicy;
 use crate::logic::qlearning::History;
+use crate::logic::team::PerTeam;
+
+pub use super::metrics::{GameReport, GameStats, TeamStats};
 
 /// The config of the running match. Changes to weights, thresholds and learning
 /// hyper-parameters take effect at the next decision cycle; team sizes and kinds need a new
@@ -141,7 +143,7 @@ pub struct MatchState {
 
 /// The learned tables of each team that learns (`None` for scripted, random, human).
 #[derive(Resource, Clone, Debug, Default)]
-pub struct Policies(pub [Option<TeamPolicy>; 2]);
+pub struct Policies(pub PerTeam<Option<TeamPolicy>>);
 
 /// How learning runs: the length of the run (for the β schedule), and per team whether it
 /// learns and whether it plays greedily (evaluation).
@@ -150,7 +152,7 @@ pub struct LearnControl {
     /// Games in the whole run: β rises from `beta_start` to `beta_end` over them.
     pub total_games: u32,
     /// Per team: learning on (Boltzmann choice, backups) or off.
-    pub learning: [bool; 2],
+    pub learning: PerTeam<bool>,
     /// Games the policies were trained for before this run: β continues from there (the
     /// desktop app resumes trained policies; the trainer starts at 0).
     pub games_before: u32,
@@ -160,7 +162,7 @@ impl Default for LearnControl {
     fn default() -> Self {
         LearnControl {
             total_games: 1000,
-            learning: [true; 2],
+            learning: PerTeam::new(true, true),
             games_before: 0,
         }
     }
@@ -234,66 +236,6 @@ pub struct BallTracker {
     pub attempts: AttemptTracker,
     /// Robot-robot contact episodes.
     pub contacts: ContactEpisodes,
-}
-
-/// Counters of one team in one game (or summed over many).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct TeamStats {
-    /// Goals scored.
-    pub goals: u32,
-    /// Kicks of any kind.
-    pub kicks: u32,
-    /// Shots (Table 2): kicks from the shooting zone at the goal mouth, fast enough to reach
-    /// the line, one per possession ([`crate::logic::attempts`]).
-    pub shots: u32,
-    /// Shots that scored within the shot window with no opponent touch.
-    pub shots_scored: u32,
-    /// Passes (Table 2): kicks along a line near a teammate 0.25 to 1.5 m away.
-    pub passes: u32,
-    /// Passes whose receiver was the next to touch the ball, within the pass window.
-    pub passes_completed: u32,
-    /// Contact episodes between two robots of this team.
-    pub collisions_own: u32,
-    /// Decisions taken at each level (index = level number − 1).
-    pub levels: [u64; LEVELS],
-}
-
-impl TeamStats {
-    /// Adds `other` into `self`.
-    pub fn add(&mut self, other: &TeamStats) {
-        self.goals += other.goals;
-        self.kicks += other.kicks;
-        self.shots += other.shots;
-        self.shots_scored += other.shots_scored;
-        self.passes += other.passes;
-        self.passes_completed += other.passes_completed;
-        self.collisions_own += other.collisions_own;
-        for (a, b) in self.levels.iter_mut().zip(other.levels) {
-            *a += b;
-        }
-    }
-}
-
-/// Counters of the current game.
-#[derive(Resource, Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct GameStats {
-    /// Per team, indexed by [`Team::index`].
-    pub teams: [TeamStats; 2],
-    /// Robot-robot contact episodes, both teams and across teams.
-    pub collisions_all: u32,
-}
-
-/// The report of one finished game.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GameReport {
-    /// 0-based index of the game in the match.
-    pub game: u32,
-    /// Decision cycles played.
-    pub cycles: u32,
-    /// The game's counters.
-    pub stats: GameStats,
-    /// States visited by each team's tables at the end of the game (0 if it has none).
-    pub states_visited: [usize; 2],
 }
 
 /// Every finished game of the match, in order.

@@ -2,6 +2,7 @@
 #![allow(dead_code, reason = "each test file uses a different subset")]
 
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
+use aspl_soccer::logic::team::PerTeam;
 use aspl_soccer::run::{EvalOptions, RunOptions};
 use std::path::PathBuf;
 
@@ -27,7 +28,7 @@ pub fn options(config: SimConfig, games: u32, out: PathBuf) -> RunOptions {
         block: 20,
         out,
         force: false,
-        load: [None, None],
+        load: PerTeam::new(None, None),
         learn: true,
         progress: false,
         eval: EvalOptions::off(),

@@ -44,9 +44,10 @@ use super::{
     ExperimentError, Manifest, RUNS_DIR, RunSpec, RunState, RunSummary, Timing, file_err, io_err,
     run_dir, run_state,
 };
+use crate::files::write_atomic;
 use crate::logic::config::TeamKind;
 use crate::logic::pitch::Team;
-use crate::run::{CurveRow, EvalRow, write_atomic};
+use crate::run::{CurveRow, EvalRow};
 
 pub use arms::{ArmRow, ArmVerdict, arms, arms_csv};
 pub use claims::claims;

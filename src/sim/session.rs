@@ -1,0 +1,538 @@
+//! [`Session`]: the one handle on a running match. Everything outside `sim/` (the trainer,
+//! the evaluator, the benchmark, the app, and next the Python API and replays) builds,
+//! steps, commands and reads a match through it, and none of them touches the ECS world:
+//! the resources and components of [`super::world`] are the simulation's own.
+//!
+//! - Building: [`Session::new`] with a config, the policies to start from and a
+//!   [`Learning`] set-up.
+//! - Stepping: one loop, [`Session::step_until`] (a step limit, a wall-clock deadline
+//!   checked at cycle boundaries, and a look at every step), and [`Session::play_game`].
+//! - Commands: [`Session::new_game`], [`Session::place_ball`], [`Session::drive`],
+//!   [`Session::set_learning`], [`Session::replace_policy`], [`Session::update_live`].
+//! - Views: [`Session::robots`], [`Session::ball`], [`Session::inspect`],
+//!   [`Session::clock`], [`Session::game_stats`], [`Session::log`],
+//!   [`Session::policies`].
+
+use bevy::ecs::world::World;
+use bevy::math::Vec2;
+use bevy::platform::time::Instant;
+use bevy::prelude::*;
+use bevy_rapier2d::prelude::ExternalForce;
+
+use super::referee::learner_on;
+use super::{
+    AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, KickEvent,
+    LearnControl, Learner, MatchConfig, MatchState, Perception, Policies, PotentialField, Robot,
+    SimControl, StepEvents, TrialEnd, headless_app, pose,
+};
+use crate::logic::aspl::{Level, SUBSPACE};
+use crate::logic::config::{ConfigError, SimConfig, TeamKind};
+use crate::logic::field::Potentials;
+use crate::logic::pitch::Pitch;
+use crate::logic::policy::TeamPolicy;
+use crate::logic::qlearning::{beta_at, boltzmann_probs};
+use crate::logic::team::{PerTeam, RobotId, Team};
+
+/// The length of the β schedule when nothing says otherwise: the paper's 1000 games.
+pub const DEFAULT_SCHEDULE_GAMES: u32 = 1000;
+
+/// Where the Boltzmann β of a session stands (it rises from `beta_start` to `beta_end`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BetaSchedule {
+    /// A run of this many games, from its start (the trainer).
+    Run(u32),
+    /// Continue the policies' own training: from the games they were trained for (the most
+    /// of the two teams) to their end value; fresh tables follow the 1000-game schedule.
+    /// Kept up to date when a policy is replaced (the app).
+    ContinueTrained,
+}
+
+/// How a session learns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Learning {
+    /// Per team: learning on (Boltzmann choice, backups). Ignored for kinds that do not
+    /// learn.
+    pub on: PerTeam<bool>,
+    /// The β schedule.
+    pub schedule: BetaSchedule,
+}
+
+impl Learning {
+    /// Both teams learn over a run of `games` games.
+    pub fn run(games: u32) -> Learning {
+        Learning {
+            on: PerTeam::new(true, true),
+            schedule: BetaSchedule::Run(games),
+        }
+    }
+
+    /// Frozen, greedy play: nothing learns.
+    pub fn frozen() -> Learning {
+        Learning {
+            on: PerTeam::new(false, false),
+            schedule: BetaSchedule::Run(DEFAULT_SCHEDULE_GAMES),
+        }
+    }
+}
+
+/// The match clock and score.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Clock {
+    /// 0-based index of the current game.
+    pub game: u32,
+    /// Decision cycles completed in the current game.
+    pub cycle: u32,
+    /// Physics steps into the current game.
+    pub step: u64,
+    /// Goals in the current game.
+    pub score: PerTeam<u32>,
+    /// Trials finished in the current game.
+    pub trials: u32,
+}
+
+/// What one physics step left, for a look at every step of [`Session::step_until`].
+#[derive(Clone, Copy, Debug)]
+pub struct StepView<'a> {
+    /// Physics steps run since the session was built, this one included.
+    pub step: u64,
+    /// The ball's position after the step.
+    pub ball: Vec2,
+    /// The kicks of the step, classified by the referee.
+    pub kicks: &'a [KickEvent],
+    /// Where collision episodes began in the step.
+    pub collisions: &'a [Vec2],
+    /// The trial that ended in the step, if one did.
+    pub trial_end: Option<TrialEnd>,
+}
+
+/// What one robot looks like now.
+#[derive(Clone, Debug)]
+pub struct RobotView {
+    /// Team and number.
+    pub id: RobotId,
+    /// Position (m).
+    pub pos: Vec2,
+    /// Heading (rad).
+    pub heading: f32,
+    /// The ASPL level of its current cycle.
+    pub level: Level,
+    /// Its four potentials and their vectors.
+    pub potentials: Potentials,
+    /// The drive force it applies (N), pitch coordinates.
+    pub drive: Vec2,
+    /// Whether it is in its learning phase.
+    pub learning: bool,
+}
+
+/// A robot's last decision and the table entries behind it (the app's inspector).
+#[derive(Clone, Debug)]
+pub struct Inspection {
+    /// Team and number.
+    pub id: RobotId,
+    /// Its team's kind.
+    pub kind: TeamKind,
+    /// The state index of its last decision.
+    pub state: u32,
+    /// The state's parts (ball distance, ball bearing, opponent distance, opponent
+    /// bearing, pitch band, teammate nearer), in the encoding's order.
+    pub parts: [u32; 6],
+    /// The potentials of its last decision.
+    pub potentials: Potentials,
+    /// Its level.
+    pub level: Level,
+    /// The chosen action inside the level's subspace (d · 5 + f).
+    pub action: usize,
+    /// The 5 × 5 Q-values of that level in that state (d rows, f columns), if the team
+    /// learns.
+    pub q: Option<[f32; SUBSPACE]>,
+    /// Updates each of those entries has had.
+    pub counts: Option<[u32; SUBSPACE]>,
+    /// The Boltzmann probabilities of those actions at the current β (for pure Q: the
+    /// share of the 200-action distribution that falls on this level's 25).
+    pub probs: Option<[f32; SUBSPACE]>,
+    /// The current β.
+    pub beta: f32,
+    /// Whether the robot learns in this game.
+    pub learning: bool,
+}
+
+/// A running match: the simulation's headless app, held whole and reachable only through
+/// these methods.
+pub struct Session {
+    app: App,
+    schedule: BetaSchedule,
+    steps: u64,
+}
+
+impl Session {
+    /// A match of `config` (validated), starting from `policies` where given (fresh tables
+    /// otherwise; a team whose kind does not learn has none), learning as `learning` says.
+    pub fn new(
+        config: SimConfig,
+        policies: PerTeam<Option<TeamPolicy>>,
+        learning: Learning,
+    ) -> Result<Session, ConfigError> {
+        let mut app = headless_app(config)?;
+        let world = app.world_mut();
+        let mut have = world.resource_mut::<Policies>();
+        for (slot, p) in have.0.0.iter_mut().zip(policies.0) {
+            if p.is_some() {
+                *slot = p;
+            }
+        }
+        world.resource_mut::<LearnControl>().learning = learning.on;
+        let mut session = Session {
+            app,
+            schedule: learning.schedule,
+            steps: 0,
+        };
+        session.apply_schedule();
+        Ok(session)
+    }
+
+    fn world(&self) -> &World {
+        self.app.world()
+    }
+
+    fn world_mut(&mut self) -> &mut World {
+        self.app.world_mut()
+    }
+
+    fn apply_schedule(&mut self) {
+        let (before, total) = match self.schedule {
+            BetaSchedule::Run(games) => (0, games),
+            BetaSchedule::ContinueTrained => {
+                let trained = self
+                    .policies()
+                    .iter()
+                    .flatten()
+                    .map(|p| p.games_trained)
+                    .max()
+                    .unwrap_or(0);
+                let trained = u32::try_from(trained).unwrap_or(u32::MAX);
+                let total = if trained > 0 {
+                    trained
+                } else {
+                    DEFAULT_SCHEDULE_GAMES
+                };
+                (trained, total)
+            }
+        };
+        let mut control = self.world_mut().resource_mut::<LearnControl>();
+        control.games_before = before;
+        control.total_games = total;
+    }
+
+    // ---- stepping ----------------------------------------------------------------------
+
+    /// Runs up to `limit` physics steps (unbounded if `None`), stopping early at the first
+    /// decision-cycle boundary past `deadline`, and shows each step to `on_step`. Returns
+    /// the steps run. The deadline only decides how many steps run now, never what they
+    /// compute.
+    pub fn step_until(
+        &mut self,
+        limit: Option<u32>,
+        deadline: Option<Instant>,
+        mut on_step: impl FnMut(&StepView),
+    ) -> u32 {
+        self.run(limit, deadline, false, Some(&mut on_step))
+    }
+
+    /// Runs `steps` physics steps.
+    pub fn run_steps(&mut self, steps: u32) -> u32 {
+        self.run(Some(steps), None, false, None)
+    }
+
+    /// Steps until the current game ends and returns its report. The next step starts a
+    /// new game (kick-off, the learners of the next phase).
+    pub fn play_game(&mut self) -> GameReport {
+        self.run(None, None, true, None);
+        self.log()
+            .last()
+            .cloned()
+            .expect("a finished game is logged")
+    }
+
+    /// The one stepping loop. Every system of the simulation lives in `FixedUpdate` (a test
+    /// checks that the other fixed schedules are empty), so the loop holds that one schedule
+    /// out of the world for the whole call instead of paying for five schedules per step.
+    fn run(
+        &mut self,
+        limit: Option<u32>,
+        deadline: Option<Instant>,
+        until_game_over: bool,
+        mut on_step: Option<&mut dyn FnMut(&StepView)>,
+    ) -> u32 {
+        let per_cycle = self.config().steps_per_cycle;
+        let base = self.steps;
+        let mut done = 0u32;
+        self.app
+            .world_mut()
+            .schedule_scope(FixedUpdate, |world, schedule| {
+                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
+                while limit.is_none_or(|n| done < n)
+                    && !(done.is_multiple_of(per_cycle)
+                        && deadline.is_some_and(|d| Instant::now() >= d))
+                {
+                    schedule.run(world);
+                    done += 1;
+                    if let Some(f) = on_step.as_mut() {
+                        let at = ball
+                            .single(world)
+                            .map_or(Vec2::ZERO, |t| t.translation.truncate());
+                        let events = world.resource::<StepEvents>();
+                        f(&StepView {
+                            step: base + u64::from(done),
+                            ball: at,
+                            kicks: &events.kicks,
+                            collisions: &events.collisions,
+                            trial_end: events.trial_end,
+                        });
+                    }
+                    if until_game_over && world.resource::<MatchState>().game_over {
+                        break;
+                    }
+                }
+            });
+        self.steps += u64::from(done);
+        done
+    }
+
+    // ---- commands ----------------------------------------------------------------------
+
+    /// Abandons the current game at the next step and kicks off a new one (same match, same
+    /// policies).
+    pub fn new_game(&mut self) {
+        self.world_mut().resource_mut::<SimControl>().new_game = true;
+    }
+
+    /// Moves the ball to `at` (clamped inside the pitch) and stops it, at the next step.
+    pub fn place_ball(&mut self, at: Vec2) {
+        let pitch = self.pitch();
+        let half = Vec2::new(pitch.half_length(), pitch.half_width());
+        let at = at.clamp(-half * 0.95, half * 0.95);
+        self.world_mut().resource_mut::<SimControl>().place_ball = Some(at);
+    }
+
+    /// Drives robot `id` of a `human` team: a direction and throttle (length ≤ 1, pitch
+    /// coordinates) and a kick; every other robot of a human team holds still. `None`
+    /// releases all of them. Returns whether `id` takes the command (its team is human).
+    pub fn drive(&mut self, id: Option<RobotId>, drive: Vec2, kick: bool) -> bool {
+        let drive = drive.clamp_length_max(1.0);
+        let config = self.config();
+        let human = id.filter(|id| config.team(id.team).kind == TeamKind::Human);
+        let world = self.world_mut();
+        let mut q = world.query::<(&Robot, &mut HumanCommand)>();
+        for (robot, mut cmd) in q.iter_mut(world) {
+            let next = if Some(robot.id) == human {
+                HumanCommand { drive, kick }
+            } else {
+                HumanCommand::default()
+            };
+            // Written only on a change, so change detection means a change.
+            if *cmd != next {
+                *cmd = next;
+            }
+        }
+        human.is_some()
+    }
+
+    /// Learning on or off for `team` from now on: the robots whose turn it is start (or
+    /// stop) at once, not at the next game; stopping drops their unfinished histories.
+    pub fn set_learning(&mut self, team: Team, on: bool) {
+        let config = self.config().clone();
+        let world = self.app.world_mut();
+        world.resource_mut::<LearnControl>().learning[team] = on;
+        let game = world.resource::<MatchState>().game;
+        let control = world.resource::<LearnControl>().clone();
+        let mut q = world.query::<(&Robot, &mut Learner)>();
+        for (robot, mut learner) in q.iter_mut(world) {
+            if robot.id.team == team {
+                learner.learning = learner_on(&config, &control, robot.id, game);
+                if !on {
+                    learner.history.clear();
+                }
+            }
+        }
+    }
+
+    /// Replaces `team`'s tables (`None`: fresh, untrained ones). A
+    /// [`BetaSchedule::ContinueTrained`] session continues β from the new policies.
+    pub fn replace_policy(&mut self, team: Team, policy: Option<TeamPolicy>) {
+        let policy = policy.or_else(|| {
+            let c = self.config();
+            let t = c.team(team);
+            TeamPolicy::new(t.kind, t.size, c.state.states(), &c.learning)
+        });
+        self.world_mut().resource_mut::<Policies>().0[team] = policy;
+        self.apply_schedule();
+    }
+
+    /// Copies the live fields of `draft` (the weights, the rule ε, the learning
+    /// hyper-parameters but `h_max`) into the running match, if the result is valid; they
+    /// take effect at the next decision cycle. Returns whether anything changed.
+    pub fn update_live(&mut self, draft: &SimConfig) -> Result<bool, ConfigError> {
+        let now = self.config();
+        if draft.potentials == now.potentials
+            && draft.rule == now.rule
+            && draft.learning == now.learning
+        {
+            return Ok(false);
+        }
+        let mut next = now.clone();
+        next.potentials = draft.potentials.clone();
+        next.rule = draft.rule.clone();
+        next.learning = crate::logic::qlearning::LearnConfig {
+            h_max: now.learning.h_max,
+            ..draft.learning.clone()
+        };
+        next.validate()?;
+        self.world_mut().resource_mut::<MatchConfig>().0 = next;
+        Ok(true)
+    }
+
+    // ---- views -------------------------------------------------------------------------
+
+    /// The config the match runs with (live changes included).
+    pub fn config(&self) -> &SimConfig {
+        &self.world().resource::<MatchConfig>().0
+    }
+
+    /// The resolved pitch.
+    pub fn pitch(&self) -> Pitch {
+        self.config().pitch()
+    }
+
+    /// Physics steps run since the session was built.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The match clock and the current game's score.
+    pub fn clock(&self) -> Clock {
+        let s = self.world().resource::<MatchState>();
+        Clock {
+            game: s.game,
+            cycle: s.cycle,
+            step: s.step,
+            score: PerTeam(s.score),
+            trials: s.trials,
+        }
+    }
+
+    /// The current game's counters so far.
+    pub fn game_stats(&self) -> &GameStats {
+        self.world().resource::<GameStats>()
+    }
+
+    /// Every game finished since the session was built.
+    pub fn log(&self) -> &[GameReport] {
+        &self.world().resource::<GameLog>().0
+    }
+
+    /// The teams' tables (`None` for teams that do not learn).
+    pub fn policies(&self) -> &PerTeam<Option<TeamPolicy>> {
+        &self.world().resource::<Policies>().0
+    }
+
+    /// Whether learning is on for a team.
+    pub fn learning(&self, team: Team) -> bool {
+        self.world().resource::<LearnControl>().learning[team]
+    }
+
+    /// Every robot, in canonical order (Blue first, by number).
+    pub fn robots(&mut self) -> Vec<RobotView> {
+        let world = self.world_mut();
+        let mut q = world.query::<(
+            &Robot,
+            &Transform,
+            &AsplLevel,
+            &PotentialField,
+            &ExternalForce,
+            &Learner,
+        )>();
+        let mut out: Vec<RobotView> = q
+            .iter(world)
+            .map(|(r, t, level, field, force, learner)| {
+                let (pos, heading) = pose(t);
+                RobotView {
+                    id: r.id,
+                    pos,
+                    heading,
+                    level: level.0,
+                    potentials: field.potentials,
+                    drive: force.force,
+                    learning: learner.learning,
+                }
+            })
+            .collect();
+        out.sort_by_key(|r| r.id);
+        out
+    }
+
+    /// The ball's position.
+    pub fn ball(&mut self) -> Vec2 {
+        let world = self.world_mut();
+        let mut q = world.query_filtered::<&Transform, With<Ball>>();
+        q.iter(world)
+            .next()
+            .map_or(Vec2::ZERO, |t| t.translation.truncate())
+    }
+
+    /// Robot `id`'s last decision and the table entries behind it.
+    pub fn inspect(&mut self, id: RobotId) -> Option<Inspection> {
+        let config = self.config().clone();
+        let pitch = config.pitch();
+        let world = self.world_mut();
+        let mut q = world.query::<(
+            &Robot,
+            &Perception,
+            &PotentialField,
+            &ChosenAction,
+            &Learner,
+        )>();
+        let (perception, field, chosen, learner) = q
+            .iter(world)
+            .find(|(r, ..)| r.id == id)
+            .map(|(_, p, f, c, l)| (p.0.clone(), f.potentials, *c, l.learning))?;
+        let control = world.resource::<LearnControl>();
+        let state = world.resource::<MatchState>();
+        let beta = beta_at(
+            &config.learning,
+            control.games_before.saturating_add(state.game),
+            control.total_games,
+        );
+        let kind = config.team(id.team).kind;
+        let policy = world.resource::<Policies>().0[id.team].as_ref();
+        let (mut q_vals, mut counts, mut probs) = (None, None, None);
+        if let Some(policy) = policy {
+            let table = &policy.tables[policy.table_for(id.number)];
+            let at = policy.row_of(chosen.state, chosen.level);
+            if at.row < table.rows() {
+                let values = table.row(at.row);
+                let mut p = Vec::new();
+                boltzmann_probs(values, beta, &mut p);
+                let slice =
+                    |v: &[f32]| -> [f32; SUBSPACE] { std::array::from_fn(|i| v[at.offset + i]) };
+                q_vals = Some(slice(values));
+                probs = Some(slice(&p));
+                let c = table.counts(at.row);
+                counts = Some(std::array::from_fn(|i| c[at.offset + i]));
+            }
+        }
+        Some(Inspection {
+            id,
+            kind,
+            state: chosen.state,
+            parts: config.state.parts(&perception, &pitch),
+            potentials: field,
+            level: chosen.level,
+            action: chosen.action,
+            q: q_vals,
+            counts,
+            probs,
+            beta,
+            learning: learner && control.learning[id.team],
+        })
+    }
+}
