@@ -31,4 +31,4 @@ pub mod run;
 pub mod sim;
 
 pub use logic::config::{SimConfig, TeamKind};
-pub use sim::{SimPlugin, SimSystems, headless_app};
+pub use sim::{Session, SimPlugin, SimSystems};

@@ -276,3 +276,48 @@ fn config_prints_a_default_that_checks() {
     let o = cli(&["config", "--check", path.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+#[test]
+fn gzipped_policies_load_as_they_are() {
+    // The shipped policies (gzipped, as the README says) start a run of the default config.
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let o = cli(&[
+        "eval",
+        "--games",
+        "1",
+        "--cycles",
+        "20",
+        "--quiet",
+        "--out",
+        dir.path().join("shipped").to_str().unwrap(),
+        "--load-blue",
+        root.join("assets/policies/blue.policy.json.gz")
+            .to_str()
+            .unwrap(),
+        "--load-yellow",
+        root.join("assets/policies/yellow.policy.json.gz")
+            .to_str()
+            .unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // A gzipped file cut short is refused by name, not a panic.
+    let bytes = std::fs::read(root.join("assets/policies/blue.policy.json.gz")).unwrap();
+    let cut = dir.path().join("cut.policy.json.gz");
+    std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
+    fails_with(
+        &[
+            "eval",
+            "--games",
+            "1",
+            "--cycles",
+            "20",
+            "--quiet",
+            "--out",
+            dir.path().join("cut").to_str().unwrap(),
+            "--load-blue",
+            cut.to_str().unwrap(),
+        ],
+        &["cut.policy.json.gz"],
+    );
+}

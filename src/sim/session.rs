@@ -271,8 +271,8 @@ impl Session {
             .schedule_scope(FixedUpdate, |world, schedule| {
                 let mut ball = world.query_filtered::<&Transform, With<Ball>>();
                 while limit.is_none_or(|n| done < n)
-                    && !(done.is_multiple_of(per_cycle)
-                        && deadline.is_some_and(|d| Instant::now() >= d))
+                    && !deadline
+                        .is_some_and(|d| at_cycle_boundary(world, per_cycle) && Instant::now() >= d)
                 {
                     schedule.run(world);
                     done += 1;
@@ -297,7 +297,6 @@ impl Session {
         self.steps += u64::from(done);
         done
     }
-
     // ---- commands ----------------------------------------------------------------------
 
     /// Abandons the current game at the next step and kicks off a new one (same match, same
@@ -535,4 +534,13 @@ impl Session {
             learning: learner && control.learning[id.team],
         })
     }
+}
+
+/// Whether the next step begins a decision cycle (or a new game).
+fn at_cycle_boundary(world: &World, per_cycle: u32) -> bool {
+    let s = world.resource::<MatchState>();
+    !s.started
+        || s.game_over
+        || world.resource::<SimControl>().new_game
+        || s.step.is_multiple_of(u64::from(per_cycle))
 }

@@ -1,0 +1,137 @@
+//! `sim::Session`, the one handle on a match: a game played through its commands only, and
+//! what it reports.
+
+mod common;
+
+use aspl_soccer::logic::config::TeamKind;
+use aspl_soccer::logic::pitch::{RobotId, Team};
+use aspl_soccer::logic::team::PerTeam;
+use aspl_soccer::sim::{Learning, Session};
+use bevy::math::Vec2;
+use bevy::platform::time::Instant;
+
+fn session(blue: TeamKind, yellow: TeamKind, cycles: u32) -> Session {
+    let c = common::config(2, blue, yellow, cycles, 5);
+    Session::new(c, PerTeam::default(), Learning::run(10)).unwrap()
+}
+
+#[test]
+fn a_game_through_commands_only() {
+    let mut s = session(TeamKind::Human, TeamKind::Aspl, 400);
+    let per_cycle = s.config().steps_per_cycle;
+    s.run_steps(per_cycle);
+    assert_eq!(s.clock().cycle, 1);
+
+    // Place the ball: it is there, stopped, after the next step.
+    s.place_ball(Vec2::new(0.3, -0.2));
+    s.run_steps(1);
+    assert!(
+        s.ball().distance(Vec2::new(0.3, -0.2)) < 0.01,
+        "{}",
+        s.ball()
+    );
+    // Far outside the pitch is clamped inside it.
+    s.place_ball(Vec2::new(50.0, 0.0));
+    s.run_steps(1);
+    assert!(s.ball().x < s.pitch().half_length());
+
+    // Drive a human robot: it moves that way; a robot of a non-human team takes nothing.
+    let blue1 = RobotId {
+        team: Team::Blue,
+        number: 1,
+    };
+    let yellow1 = RobotId {
+        team: Team::Yellow,
+        number: 1,
+    };
+    assert!(!s.drive(Some(yellow1), Vec2::X, false));
+    let start = s.robots()[0].pos;
+    assert!(s.drive(Some(blue1), Vec2::Y, false));
+    s.run_steps(10 * per_cycle);
+    let moved = s.robots()[0].pos - start;
+    assert!(moved.y > 0.05 && moved.y > moved.x.abs(), "{moved}");
+
+    // Learning off and on, at once: the yellow robot whose turn it is.
+    let learners = |s: &mut Session| {
+        s.robots()
+            .iter()
+            .filter(|r| r.id.team == Team::Yellow && r.learning)
+            .count()
+    };
+    assert_eq!(learners(&mut s), 1, "one ASPL robot learns per phase");
+    s.set_learning(Team::Yellow, false);
+    assert!(!s.learning(Team::Yellow));
+    assert_eq!(learners(&mut s), 0);
+    assert!(!s.inspect(yellow1).unwrap().learning);
+    s.set_learning(Team::Yellow, true);
+    assert_eq!(learners(&mut s), 1);
+
+    // A new game: the clock starts again; the abandoned game is not logged.
+    let game = s.clock().game;
+    s.new_game();
+    s.run_steps(1);
+    assert_eq!(s.clock().game, game + 1);
+    assert_eq!(s.clock().cycle, 0);
+    assert!(s.log().is_empty());
+    let r = s.play_game();
+    assert_eq!((r.game, r.cycles), (game + 1, 400));
+    assert_eq!(s.log().len(), 1);
+}
+
+#[test]
+fn every_step_is_shown_with_its_events() {
+    let mut s = session(TeamKind::Aspl, TeamKind::Scripted, 300);
+    let steps = 300 * s.config().steps_per_cycle;
+    let (mut seen, mut kicks, mut trials, mut last) = (0u32, 0u32, 0u32, 0u64);
+    let done = s.step_until(Some(steps - 1), None, |v| {
+        seen += 1;
+        assert_eq!(v.step, last + 1, "consecutive steps");
+        last = v.step;
+        kicks += v.kicks.len() as u32;
+        trials += u32::from(v.trial_end.is_some());
+    });
+    assert_eq!((done, seen), (steps - 1, steps - 1));
+    assert_eq!(s.steps(), u64::from(steps - 1));
+    let stats = s.game_stats().clone();
+    assert_eq!(kicks, stats.teams[0].kicks + stats.teams[1].kicks);
+    assert!(kicks > 0, "a game of 30 s has kicks");
+    assert_eq!(trials, s.clock().trials, "every trial end was shown");
+    // The last step ends the game.
+    s.run_steps(1);
+    assert_eq!(s.log().len(), 1);
+    assert_eq!(s.log()[0].stats.teams[0].kicks, stats.teams[0].kicks);
+}
+
+#[test]
+fn a_passed_deadline_stops_at_the_next_cycle_boundary() {
+    let mut s = session(TeamKind::Aspl, TeamKind::Q, 100);
+    let per_cycle = s.config().steps_per_cycle;
+    let past = Instant::now();
+    assert_eq!(s.step_until(None, Some(past), |_| {}), 0);
+    s.run_steps(2);
+    // Mid-cycle, it finishes the cycle first.
+    assert_eq!(s.step_until(None, Some(past), |_| {}), per_cycle - 2);
+}
+
+#[test]
+fn replacing_a_policy_and_live_changes() {
+    let mut s = session(TeamKind::Aspl, TeamKind::Q, 100);
+    s.play_game();
+    let trained = s.policies()[Team::Blue].clone().unwrap();
+    assert_eq!(trained.games_trained, 1);
+    s.replace_policy(Team::Blue, None);
+    assert_eq!(s.policies()[Team::Blue].as_ref().unwrap().games_trained, 0);
+    s.replace_policy(Team::Blue, Some(trained.clone()));
+    assert_eq!(s.policies()[Team::Blue].as_ref(), Some(&trained));
+    // Live fields change the running match; h_max does not; an invalid draft is refused.
+    let mut draft = s.config().clone();
+    assert!(!s.update_live(&draft).unwrap());
+    draft.potentials.ball = 2.0;
+    draft.learning.h_max += 1;
+    assert!(s.update_live(&draft).unwrap());
+    assert_eq!(s.config().potentials.ball, 2.0);
+    assert_ne!(s.config().learning.h_max, draft.learning.h_max);
+    draft.learning.gamma = 7.0;
+    assert!(s.update_live(&draft).is_err());
+    assert_ne!(s.config().learning.gamma, 7.0);
+}
