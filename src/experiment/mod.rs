@@ -34,7 +34,7 @@ use thiserror::Error;
 use crate::files::{FileError, write_atomic};
 use crate::logic::config::{ConfigError, MAX_TEAM_SIZE, SimConfig, TeamKind};
 use crate::logic::team::PerTeam;
-use crate::run::{EvalOptions, RUN_FILES, RunError, RunOptions, run_with_progress};
+use crate::run::{EvalOptions, RUN_FILES, RunError, RunMode, RunOptions, run_with_progress};
 
 /// The manifest's file name in an experiment folder.
 pub const MANIFEST_FILE: &str = "experiment.json";
@@ -510,68 +510,14 @@ pub fn run_dir(out: &Path, m: &Manifest, r: RunSpec) -> PathBuf {
     out.join(RUNS_DIR).join(r.name_in(m))
 }
 
-/// A team's totals as read back from a run's `summary.json`.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-pub struct TeamTotals {
-    /// Team kind.
-    pub kind: TeamKind,
-    /// Robots.
-    pub size: usize,
-    /// Goals scored.
-    pub goals: u64,
-    /// Level-1 kicks.
-    pub shots: u64,
-    /// Shots that scored.
-    pub shots_scored: u64,
-    /// Level-8 kicks.
-    pub passes: u64,
-    /// Passes whose next toucher was a teammate.
-    pub passes_completed: u64,
-    /// Own-team collision episodes.
-    pub collisions_own: u64,
-    /// Kicks of any kind (absent in summaries made before Table 2's attempts).
-    #[serde(default)]
-    pub kicks: u64,
-    /// Distinct states in the team's tables at the end.
-    pub states_visited: usize,
-}
-
-/// The parts of a run's `summary.json` an experiment reads.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-pub struct RunSummary {
-    /// `train` or `eval`.
-    pub mode: String,
-    /// Blue totals.
-    pub blue: TeamTotals,
-    /// Yellow totals.
-    pub yellow: TeamTotals,
-    /// Games played.
-    pub games: u32,
-    /// Decision cycles simulated.
-    pub cycles: u64,
-    /// Wall-clock seconds of the run.
-    pub wall_seconds: f64,
-    /// The seed.
-    pub seed: u64,
-    /// The checkpoint evaluation (off in summaries made before it existed).
-    #[serde(default = "EvalOptions::off")]
-    pub eval: EvalOptions,
-    /// The full config.
-    pub config: SimConfig,
-}
-
-impl RunSummary {
-    /// The totals of side 0 (blue) or 1 (yellow).
-    pub fn side(&self, side: usize) -> &TeamTotals {
-        if side == 0 { &self.blue } else { &self.yellow }
-    }
-}
+/// What a run's `summary.json` holds: the trainer's own type, read back.
+pub use crate::sim::metrics::{Summary, TeamSummary};
 
 /// Where a run stands.
 #[derive(Clone, Debug)]
 pub enum RunState {
     /// Its `summary.json` parses and belongs to this experiment.
-    Finished(Box<RunSummary>),
+    Finished(Box<Summary>),
     /// Its folder holds nothing.
     Missing,
     /// Its folder holds files but no valid `summary.json` (the reason): it is redone.
@@ -598,7 +544,7 @@ pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, Exper
         }
         Err(e) => return Err(io_err("cannot read", &summary)(e)),
     };
-    let s: RunSummary = match serde_json::from_str(&text) {
+    let s: Summary = match serde_json::from_str(&text) {
         Ok(s) => s,
         Err(e) => {
             return Ok(RunState::Unfinished(format!(
@@ -607,7 +553,7 @@ pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, Exper
         }
     };
     let want = m.run_config(r);
-    if s.config != want || s.games != m.games || s.mode != "train" || s.eval != m.eval {
+    if s.config != want || s.games != m.games || s.mode != RunMode::Train || s.eval != m.eval {
         let mut d = Vec::new();
         diff_values(
             "config",
@@ -618,8 +564,8 @@ pub fn run_state(out: &Path, m: &Manifest, r: RunSpec) -> Result<RunState, Exper
         if s.games != m.games {
             d.push(format!("games: {} vs {}", s.games, m.games));
         }
-        if s.mode != "train" {
-            d.push(format!("mode: {} vs train", s.mode));
+        if s.mode != RunMode::Train {
+            d.push(format!("mode: {:?} vs train", s.mode));
         }
         if s.eval != m.eval {
             d.push(format!("eval: {:?} vs {:?}", s.eval, m.eval));

@@ -214,6 +214,79 @@ pub struct CurveRow {
     pub blue_states_visited: usize,
     /// States visited by the yellow tables at the end of the block.
     pub yellow_states_visited: usize,
+    /// Blue shots that scored (absent in files made before the counts were written).
+    #[serde(default)]
+    pub blue_shots_scored: Option<u32>,
+    /// Yellow shots that scored.
+    #[serde(default)]
+    pub yellow_shots_scored: Option<u32>,
+    /// Blue passes completed.
+    #[serde(default)]
+    pub blue_passes_completed: Option<u32>,
+    /// Yellow passes completed.
+    #[serde(default)]
+    pub yellow_passes_completed: Option<u32>,
+}
+
+/// One team's figures in a [`CurveRow`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveTeam {
+    /// Goals.
+    pub goals: u32,
+    /// Shots.
+    pub shots: u32,
+    /// Shots that scored.
+    pub shots_scored: u32,
+    /// Passes.
+    pub passes: u32,
+    /// Passes completed.
+    pub passes_completed: u32,
+    /// Own-team collision episodes.
+    pub collisions: u32,
+}
+
+impl CurveRow {
+    /// `team`'s figures. Files made before the counts were written give them back from the
+    /// success fractions.
+    pub fn team(&self, team: Team) -> CurveTeam {
+        let count = |n: Option<u32>, rate: Option<f64>, of: u32| {
+            n.unwrap_or_else(|| (rate.unwrap_or(0.0) * f64::from(of)).round() as u32)
+        };
+        match team {
+            Team::Blue => CurveTeam {
+                goals: self.blue_goals,
+                shots: self.blue_shots,
+                shots_scored: count(
+                    self.blue_shots_scored,
+                    self.blue_shot_success,
+                    self.blue_shots,
+                ),
+                passes: self.blue_passes,
+                passes_completed: count(
+                    self.blue_passes_completed,
+                    self.blue_pass_success,
+                    self.blue_passes,
+                ),
+                collisions: self.blue_collisions,
+            },
+            Team::Yellow => CurveTeam {
+                goals: self.yellow_goals,
+                shots: self.yellow_shots,
+                shots_scored: count(
+                    self.yellow_shots_scored,
+                    self.yellow_shot_success,
+                    self.yellow_shots,
+                ),
+                passes: self.yellow_passes,
+                passes_completed: count(
+                    self.yellow_passes_completed,
+                    self.yellow_pass_success,
+                    self.yellow_passes,
+                ),
+                collisions: self.yellow_collisions,
+            },
+        }
+    }
 }
 
 /// A team's totals in `summary.json`: its kind and size, the counters of [`TeamStats`]
@@ -298,5 +371,61 @@ pub fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
         collisions_all: all,
         blue_states_visited: last[0],
         yellow_states_visited: last[1],
+        blue_shots_scored: Some(b.shots_scored),
+        yellow_shots_scored: Some(y.shots_scored),
+        blue_passes_completed: Some(b.passes_completed),
+        yellow_passes_completed: Some(y.passes_completed),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn report(shots: u32, scored: u32, passes: u32, completed: u32) -> GameReport {
+        let t = TeamStats {
+            goals: scored,
+            shots,
+            shots_scored: scored,
+            passes,
+            passes_completed: completed,
+            ..TeamStats::default()
+        };
+        GameReport {
+            game: 0,
+            cycles: 10,
+            stats: GameStats {
+                teams: [t, TeamStats::default()],
+                collisions_all: 0,
+            },
+            states_visited: [0, 0],
+        }
+    }
+
+    #[test]
+    fn curve_rows_keep_counts_and_old_rows_give_them_back() {
+        let row = curve_row(1, 2, &[report(3, 1, 7, 2), report(4, 2, 0, 0)]);
+        let blue = row.team(Team::Blue);
+        assert_eq!((blue.shots, blue.shots_scored), (7, 3));
+        assert_eq!((blue.passes, blue.passes_completed), (7, 2));
+        assert_eq!(row.blue_shot_success, Some(3.0 / 7.0));
+        assert_eq!(row.team(Team::Yellow).shots_scored, 0);
+        // A row of a file made before the counts: from the fractions.
+        let old = CurveRow {
+            blue_shots_scored: None,
+            blue_passes_completed: None,
+            ..row
+        };
+        assert_eq!(old.team(Team::Blue), blue);
+    }
+
+    #[test]
+    fn summaries_read_back_what_the_trainer_writes() {
+        let json = r#"{"mode":"eval","games":1}"#;
+        assert!(
+            serde_json::from_str::<Summary>(json).is_err(),
+            "fields are required"
+        );
+        assert_eq!(serde_json::to_string(&RunMode::Train).unwrap(), "\"train\"");
     }
 }

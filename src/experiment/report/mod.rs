@@ -41,7 +41,7 @@ use std::path::Path;
 use super::plot;
 use super::stats::MeanCi;
 use super::{
-    ExperimentError, Manifest, RUNS_DIR, RunSpec, RunState, RunSummary, Timing, file_err, io_err,
+    ExperimentError, Manifest, RUNS_DIR, RunSpec, RunState, Summary, Timing, file_err, io_err,
     run_dir, run_state,
 };
 use crate::files::write_atomic;
@@ -72,7 +72,7 @@ pub struct RunData {
     /// Which run.
     pub spec: RunSpec,
     /// Its `summary.json`.
-    pub summary: RunSummary,
+    pub summary: Summary,
     /// Its `curve.csv`.
     pub curve: Vec<CurveRow>,
     /// Its `eval.csv` (empty when the run had no checkpoint evaluation).

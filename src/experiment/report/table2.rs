@@ -27,6 +27,7 @@ use super::{
 };
 use crate::experiment::plot::{BarGroup, COLORS};
 use crate::logic::config::TeamKind;
+use crate::logic::team::Team;
 use plotters::style::Color as _;
 
 /// The team size of the paper's Table 2 (its 5 v 5 competition).
@@ -187,31 +188,14 @@ pub fn table2_figures(r: &RunData, alg: usize) -> [Option<f64>; 4] {
     let from = r.curve.len() - table2_blocks(r.curve.len()).min(r.curve.len());
     let (mut shots, mut scored, mut passes, mut completed, mut collisions) =
         (0.0, 0.0, 0.0, 0.0, 0.0);
+    let team = if side == 0 { Team::Blue } else { Team::Yellow };
     for row in &r.curve[from..] {
-        let (s, ss, p, ps, c) = if side == 0 {
-            (
-                row.blue_shots,
-                row.blue_shot_success,
-                row.blue_passes,
-                row.blue_pass_success,
-                row.blue_collisions,
-            )
-        } else {
-            (
-                row.yellow_shots,
-                row.yellow_shot_success,
-                row.yellow_passes,
-                row.yellow_pass_success,
-                row.yellow_collisions,
-            )
-        };
-        let (s, p) = (f64::from(s), f64::from(p));
-        shots += s;
-        passes += p;
-        // curve.csv holds the success fraction; the count is that fraction of the attempts.
-        scored += (ss.unwrap_or(0.0) * s).round();
-        completed += (ps.unwrap_or(0.0) * p).round();
-        collisions += f64::from(c);
+        let t = row.team(team);
+        shots += f64::from(t.shots);
+        passes += f64::from(t.passes);
+        scored += f64::from(t.shots_scored);
+        completed += f64::from(t.passes_completed);
+        collisions += f64::from(t.collisions);
     }
     let before = from
         .checked_sub(1)

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::experiment::stats::t_975;
-use crate::experiment::{TeamTotals, Variant};
+use crate::experiment::{TeamSummary, Variant};
 use crate::logic::config::SimConfig;
 use crate::run::EvalOptions;
 
@@ -45,17 +45,11 @@ fn manifest(eval: bool, variant: bool) -> Manifest {
     .unwrap()
 }
 
-fn totals(kind: TeamKind) -> TeamTotals {
-    TeamTotals {
+fn totals(kind: TeamKind) -> TeamSummary {
+    TeamSummary {
         kind,
         size: 1,
-        goals: 0,
-        shots: 0,
-        shots_scored: 0,
-        passes: 0,
-        passes_completed: 0,
-        collisions_own: 0,
-        kicks: 0,
+        stats: Default::default(),
         states_visited: 0,
     }
 }
@@ -163,21 +157,28 @@ fn runs(m: &Manifest) -> Vec<RunData> {
                         collisions_all: 1,
                         blue_states_visited: 0,
                         yellow_states_visited: 0,
+                        blue_shots_scored: None,
+                        yellow_shots_scored: None,
+                        blue_passes_completed: None,
+                        yellow_passes_completed: None,
                     }
                 })
                 .collect();
             let config = m.run_config(s);
             RunData {
                 spec: s,
-                summary: RunSummary {
-                    mode: "train".into(),
+                summary: Summary {
+                    mode: crate::run::RunMode::Train,
                     blue: totals(config.blue.kind),
                     yellow: totals(config.yellow.kind),
+                    collisions_all: 0,
                     games: m.games,
                     cycles: u64::from(m.games * m.cycles),
                     wall_seconds: 1.0,
+                    cycles_per_second: 1.0,
                     seed: config.seed,
                     eval: m.eval.clone(),
+                    eval_seconds: 0.0,
                     config,
                 },
                 curve,
