@@ -1,9 +1,28 @@
 //! The simulation as Bevy ECS: [`SimPlugin`] runs one physics step per `FixedUpdate` in the
-//! named [`SimSystems`] sets, and [`headless_app`] builds the windowless app that the trainer,
-//! the benchmark and the tests step by hand.
+//! named [`SimSystems`] sets, and [`Session`] is the one handle on a running match that every
+//! front-end uses (the trainer, the bench, the app, the tests).
 //!
-//! The sim never knows it is being watched: it has no sprites, no UI and no pixels. A front
-//! end reads the components and resources here and writes requests into [`SimControl`].
+//! The sim never knows it is being watched: it has no sprites, no UI and no pixels.
+//!
+//! ## One decision cycle, in order
+//!
+//! A cycle is `steps_per_cycle` physics steps (6 at 60 Hz: 100 ms). Its first step runs every
+//! set below; the other steps skip the four decision sets and keep the chosen action.
+//!
+//! | set | system | file | what |
+//! | --- | --- | --- | --- |
+//! | `Control` | `apply_control` | `referee.rs` | a new game when the last one ended (who learns this game, [`learns_in_game`]), kick-off, the session's requests (new game, place the ball) |
+//! | `Sense` | `update_perception` | `sensing.rs` | each robot's local view: ball, goals, robots within its range |
+//! | `Potentials` | `update_potentials` | `decision.rs` | the four potentials of equation 1 and the inputs of ε |
+//! | `Level` | `select_levels` | `decision.rs` | the rule ε: an ASPL robot's level |
+//! | `Choose` | `choose_actions` | `decision.rs` | the state i(p, t), then Boltzmann (learning) or greedy choice in the level's 5 × 5 subspace (pure Q: all 200), recorded in the robot's history H(p) (equation 3) |
+//! | `Actuate` | `apply_actions` | `actuation.rs` | every step: drive force, turning, kicks (with the world's noise) as `KickEvent`s |
+//! | `Physics` | rapier's systems | `physics.rs` | sync, step, write back |
+//! | `Referee` | `read_contacts`, `call_the_game` | `referee.rs` | touches, collision episodes, Table 2's shots and passes ([`crate::logic::attempts`]), goals, trial and game ends |
+//! | `Learn` | `learn_at_trial_end`, `log_finished_game` | `learning.rs` | at a trial end the backups of equations 4 and 5 over each history; at a game end the game's report |
+//!
+//! Counters and reports are in [`metrics`]; components and resources in `world.rs`; the
+//! spawning of pitch, ball and robots in `spawn.rs`.
 
 use bevy::app::{FixedMain, FixedMainScheduleOrder};
 use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
