@@ -135,3 +135,29 @@ fn replacing_a_policy_and_live_changes() {
     assert!(s.update_live(&draft).is_err());
     assert_ne!(s.config().learning.gamma, 7.0);
 }
+
+#[test]
+fn a_match_continued_between_games_plays_the_same_bits() {
+    let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 8);
+    let mut whole = Session::new(c.clone(), PerTeam::default(), Learning::run(6)).unwrap();
+    let all: Vec<_> = (0..6).map(|_| whole.play_game()).collect();
+
+    let mut first = Session::new(c.clone(), PerTeam::default(), Learning::run(6)).unwrap();
+    assert!(first.between().is_some_and(|b| b.games_played == 0));
+    for _ in 0..3 {
+        first.play_game();
+    }
+    first.run_steps(1);
+    assert!(first.between().is_none(), "mid-game");
+    let mut first = Session::new(c.clone(), PerTeam::default(), Learning::run(6)).unwrap();
+    for _ in 0..3 {
+        first.play_game();
+    }
+    let between = first.between().unwrap();
+    assert_eq!(between.games_played, 3);
+    let mut rest = Session::new(c, first.policies().clone(), Learning::run(6)).unwrap();
+    rest.continue_from(&between).unwrap();
+    let second: Vec<_> = (0..3).map(|_| rest.play_game()).collect();
+    assert_eq!(second, all[3..]);
+    assert_eq!(rest.policies(), whole.policies());
+}

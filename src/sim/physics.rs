@@ -18,7 +18,7 @@ use bevy_rapier2d::plugin::systems::{
 use bevy_rapier2d::prelude::*;
 use bevy_rapier2d::rapier::dynamics::IntegrationParameters;
 
-use super::{MatchConfig, SimSystems};
+use super::{MatchConfig, MatchState, SimSystems};
 
 pub(super) fn plugin(app: &mut App) {
     let config = &app.world().resource::<MatchConfig>().0;
@@ -69,4 +69,47 @@ pub(super) fn plugin(app: &mut App) {
             writeback_rigid_bodies.in_set(PhysicsSet::Writeback),
         ),
     );
+}
+
+/// At the first step of every game, a fresh rapier world: new sets, pipeline, broad and
+/// narrow phase, and every body and collider created again (in spawn order) by this step's
+/// sync. Rapier keeps history between steps (contact caches for warm starting, the
+/// broad-phase tree, the order of its pairs), so without this a game would play slightly
+/// differently after other games than as a match's first: a match continued from a
+/// checkpoint in a new session would drift from the uninterrupted one within a second.
+/// It costs one rebuild of a few dozen bodies per game.
+pub(super) fn fresh_world_at_game_start(world: &mut World) {
+    if world.resource::<MatchState>().step != 0 {
+        return;
+    }
+    let mut contexts = world.query::<&mut RapierContextSimulation>();
+    for mut sim in contexts.iter_mut(world) {
+        let mut fresh = RapierContextSimulation::default();
+        fresh.integration_parameters = sim.integration_parameters;
+        *sim = fresh;
+    }
+    let mut sets = world.query::<(
+        &mut RapierRigidBodySet,
+        &mut RapierContextColliders,
+        &mut RapierContextJoints,
+    )>();
+    for (mut bodies, mut colliders, mut joints) in sets.iter_mut(world) {
+        *bodies = RapierRigidBodySet::default();
+        *colliders = RapierContextColliders::default();
+        *joints = RapierContextJoints::default();
+    }
+    // Back to the components they were spawned with. Moving an entity between archetype
+    // tables reverses the order here, so they are moved in reverse spawn order and the sync
+    // meets them in spawn order, creating the same handles as at a match's first step
+    // (`a_match_continued_between_games_plays_the_same_bits` fails otherwise).
+    let mut linked = world.query_filtered::<Entity, With<RapierContextEntityLink>>();
+    let mut entities: Vec<Entity> = linked.iter(world).collect();
+    entities.sort();
+    for &e in entities.iter().rev() {
+        world.entity_mut(e).remove::<(
+            RapierRigidBodyHandle,
+            RapierColliderHandle,
+            RapierContextEntityLink,
+        )>();
+    }
 }

@@ -17,7 +17,12 @@ use crate::logic::pitch::RobotId;
 
 pub(super) fn plugin(app: &mut App) {
     // Requests and kick-offs first, so this step's decisions see the new positions.
-    app.add_systems(FixedUpdate, apply_control.in_set(SimSystems::Control));
+    app.add_systems(
+        FixedUpdate,
+        (apply_control, super::physics::fresh_world_at_game_start)
+            .chain()
+            .in_set(SimSystems::Control),
+    );
     // Contacts before goals: a touch in the same step as a goal still counts.
     app.add_systems(
         FixedUpdate,
@@ -147,6 +152,9 @@ fn apply_control(
             *chosen = ChosenAction::default();
         }
         place_ball(&mut ball, Vec2::ZERO);
+        // Unrolled as at the first kick-off, so a game starts the same however many came
+        // before it (a match continued from a checkpoint plays the same bits).
+        ball.0.rotation = Quat::IDENTITY;
         interrupt(&mut tracker, &mut stats);
         tracker.cycles_untouched = 0;
     }

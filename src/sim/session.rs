@@ -32,6 +32,9 @@ use crate::logic::pitch::Pitch;
 use crate::logic::policy::TeamPolicy;
 use crate::logic::qlearning::{beta_at, boltzmann_probs};
 use crate::logic::team::{PerTeam, RobotId, Team};
+use serde::{Deserialize, Serialize};
+
+use super::RobotRng;
 
 /// The length of the β schedule when nothing says otherwise: the paper's 1000 games.
 pub const DEFAULT_SCHEDULE_GAMES: u32 = 1000;
@@ -154,6 +157,16 @@ pub struct Inspection {
     pub beta: f32,
     /// Whether the robot learns in this game.
     pub learning: bool,
+}
+
+/// A match between two games: what a new session needs, beside the config and the tables,
+/// to continue it to the same bits (the trainer's checkpoints).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Between {
+    /// Games finished.
+    pub games_played: u32,
+    /// Every robot's random stream: how many 32-bit words it has drawn, in canonical order.
+    pub streams: Vec<(RobotId, String)>,
 }
 
 /// A running match: the simulation's headless app, held whole and reachable only through
@@ -297,6 +310,69 @@ impl Session {
         self.steps += u64::from(done);
         done
     }
+    /// The match between two games: `None` in the middle of a game.
+    pub fn between(&mut self) -> Option<Between> {
+        let state = self.world().resource::<MatchState>();
+        let games_played = match (state.started, state.game_over) {
+            (false, _) => 0,
+            (true, true) => state.game + 1,
+            (true, false) => return None,
+        };
+        let world = self.world_mut();
+        let mut q = world.query::<(&Robot, &RobotRng)>();
+        let mut streams: Vec<(RobotId, String)> = q
+            .iter(world)
+            .map(|(r, rng)| (r.id, rng.0.get_word_pos().to_string()))
+            .collect();
+        streams.sort();
+        Some(Between {
+            games_played,
+            streams,
+        })
+    }
+
+    /// Continues a match from `between`, in a session that has not stepped yet and was built
+    /// with the same config and the tables of that moment: its next game is game
+    /// `between.games_played`, and every robot's random stream stands where it stood.
+    pub fn continue_from(&mut self, between: &Between) -> Result<(), String> {
+        if self.steps > 0 {
+            return Err("a session continues a match only before its first step".into());
+        }
+        let world = self.world_mut();
+        let mut q = world.query::<(&Robot, &mut RobotRng)>();
+        let mut ids: Vec<RobotId> = q.iter(world).map(|(r, _)| r.id).collect();
+        ids.sort();
+        let theirs: Vec<RobotId> = between.streams.iter().map(|(id, _)| *id).collect();
+        if ids != theirs {
+            return Err(format!(
+                "the checkpoint has {} robots, this match {}",
+                theirs.len(),
+                ids.len()
+            ));
+        }
+        for (robot, mut rng) in q.iter_mut(world) {
+            let (_, pos) = between
+                .streams
+                .iter()
+                .find(|(id, _)| *id == robot.id)
+                .expect("the same robots");
+            let pos: u128 = pos
+                .parse()
+                .map_err(|_| format!("not a stream position: `{pos}`"))?;
+            rng.0.set_word_pos(pos);
+        }
+        if between.games_played > 0 {
+            // The next step starts a new game, as after the last step of a game.
+            *world.resource_mut::<MatchState>() = MatchState {
+                game: between.games_played - 1,
+                started: true,
+                game_over: true,
+                ..MatchState::default()
+            };
+        }
+        Ok(())
+    }
+
     // ---- commands ----------------------------------------------------------------------
 
     /// Abandons the current game at the next step and kicks off a new one (same match, same
