@@ -11,7 +11,7 @@ use aspl_soccer::bench::bench;
 use aspl_soccer::experiment;
 use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, SimConfig, TeamKind};
 use aspl_soccer::logic::team::PerTeam;
-use aspl_soccer::run::{RunOptions, run};
+use aspl_soccer::run::{Resume, RunError, RunOptions, run};
 
 /// Robot soccer with Action Selection Priority Levels and Q-learning.
 #[derive(Parser)]
@@ -165,6 +165,19 @@ struct MatchArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Training: write a checkpoint (OUT/checkpoint.json) every N games, and at Ctrl-C
+    /// (0: only at Ctrl-C).
+    #[arg(long, value_name = "N", default_value_t = aspl_soccer::run::DEFAULT_CHECKPOINT_EVERY)]
+    checkpoint_every: u32,
+    /// Training: continue the interrupted run in this folder from its checkpoint, to the same
+    /// results as if it had not stopped (the run's own config, games and evaluation apply).
+    #[arg(
+        long,
+        value_name = "OUT",
+        conflicts_with_all = ["team_size", "blue", "yellow", "seed", "cycles", "config",
+            "load_blue", "load_yellow", "force"]
+    )]
+    resume: Option<PathBuf>,
     #[command(flatten)]
     eval: experiment::cli::EvalArgs,
 }
@@ -176,6 +189,10 @@ fn load_config(path: &Path) -> Result<SimConfig> {
 }
 
 fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
+    anyhow::ensure!(
+        learn || a.resume.is_none(),
+        "--resume continues a training run; use it with `train`"
+    );
     let mut config = match &a.config {
         Some(p) => load_config(p)?,
         None => SimConfig::default(),
@@ -201,12 +218,18 @@ fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
         config,
         games: a.games,
         block: a.block,
-        out: a.out,
         force: a.force,
         load: PerTeam::new(a.load_blue, a.load_yellow),
         learn,
         progress: !a.quiet,
         eval: a.eval.options(),
+        checkpoint_every: a.checkpoint_every,
+        resume: if a.resume.is_some() {
+            Resume::Adopt
+        } else {
+            Resume::No
+        },
+        out: a.resume.unwrap_or(a.out),
     })
 }
 
@@ -268,11 +291,24 @@ fn real_main() -> Result<()> {
 }
 
 pub fn main() -> ExitCode {
+    // The first Ctrl-C lets runs finish their game and write a checkpoint; a second one
+    // stops at once.
+    let _ = ctrlc::set_handler(|| {
+        static ONCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+        if ONCE.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!("\nstopping after the current game (Ctrl-C again to stop now)");
+        aspl_soccer::run::interrupt();
+    });
     match real_main() {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            let interrupted = e
+                .chain()
+                .any(|c| matches!(c.downcast_ref(), Some(RunError::Interrupted { .. })));
+            ExitCode::from(if interrupted { 130 } else { 1 })
         }
     }
 }

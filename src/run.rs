@@ -9,7 +9,10 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use thiserror::Error;
@@ -25,7 +28,62 @@ use crate::logic::team::{PerTeam, Team};
 pub use crate::sim::metrics::{
     CurveRow, DEFAULT_EVAL_SEED, EvalOptions, EvalRow, RunMode, Summary, TeamSummary, curve_row,
 };
-use crate::sim::{BetaSchedule, GameReport, Learning, Session, TeamStats};
+use crate::sim::{BetaSchedule, Between, GameReport, Learning, Session, TeamStats};
+
+/// Games between a training run's checkpoints by default.
+pub const DEFAULT_CHECKPOINT_EVERY: u32 = 50;
+
+/// A training run's checkpoint in its folder, while the run is not finished.
+pub const CHECKPOINT_FILE: &str = "checkpoint.json";
+const CHECKPOINT_FORMAT: &str = "aspl-soccer-checkpoint";
+const CHECKPOINT_VERSION: u32 = 1;
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Asks every run in this process to stop after its current game, writing a checkpoint
+/// (the command line's Ctrl-C handler calls it).
+pub fn interrupt() {
+    INTERRUPTED.store(true, Ordering::SeqCst);
+}
+
+/// Withdraws [`interrupt`]: runs started from now on play to the end.
+pub fn clear_interrupt() {
+    INTERRUPTED.store(false, Ordering::SeqCst);
+}
+
+/// Everything a training run needs to continue to the same bits: its request, the match
+/// between two games, the tables, and what it has recorded so far.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// "aspl-soccer-checkpoint".
+    pub format: String,
+    /// The checkpoint format version.
+    pub version: u32,
+    /// The run's config.
+    pub config: SimConfig,
+    /// Games the run plays in all.
+    pub games: u32,
+    /// Games per curve row.
+    pub block: u32,
+    /// The run's checkpoint evaluation.
+    pub eval: EvalOptions,
+    /// Games finished.
+    pub done: u32,
+    /// The match between games `done − 1` and `done`.
+    pub between: Between,
+    /// Each learning team's tables, as policy files.
+    pub policies: PerTeam<Option<String>>,
+    /// Every game's report so far.
+    pub reports: Vec<GameReport>,
+    /// The curve rows so far.
+    pub curve: Vec<CurveRow>,
+    /// The evaluation rows so far.
+    pub eval_rows: Vec<EvalRow>,
+    /// Wall-clock seconds so far, and of them in evaluation.
+    pub wall_seconds: f64,
+    /// Wall-clock seconds of evaluation so far.
+    pub eval_seconds: f64,
+}
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -48,6 +106,23 @@ pub struct RunOptions {
     pub progress: bool,
     /// Frozen checkpoint evaluation while training (ignored by eval runs).
     pub eval: EvalOptions,
+    /// Write a checkpoint every this many games of training (0: only when interrupted).
+    pub checkpoint_every: u32,
+    /// Whether to continue from a checkpoint in `out`.
+    pub resume: Resume,
+}
+
+/// Continuing a run from the checkpoint in its folder.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resume {
+    /// Start afresh.
+    No,
+    /// Continue the checkpoint's own run (`train --resume OUT`): its config, games, block and
+    /// evaluation replace the request's.
+    Adopt,
+    /// Continue the checkpoint if it is of this very request, else start afresh (an
+    /// experiment's unfinished run).
+    IfSame,
 }
 
 /// Why a run could not be done.
@@ -65,6 +140,14 @@ pub enum RunError {
     /// The run folder already holds results.
     #[error("{0} already holds results ({1}); choose another --out or pass --force to overwrite")]
     OutExists(PathBuf, String),
+    /// Interrupted (Ctrl-C) after `done` games, with a checkpoint written.
+    #[error("interrupted after game {done}; the checkpoint is in {}: continue with `aspl-soccer train --resume {}`", out.display(), out.display())]
+    Interrupted {
+        /// The run folder.
+        out: PathBuf,
+        /// Games finished.
+        done: u32,
+    },
     /// Something else about the request is wrong.
     #[error("{0}")]
     Invalid(String),
@@ -167,7 +250,7 @@ fn team_summary(config: &SimConfig, team: Team, t: &TeamStats, states: usize) ->
 /// Plays the games of `opts` without writing anything.
 pub fn simulate(opts: &RunOptions) -> Result<RunResult, RunError> {
     let loaded = prepare(opts)?;
-    play(opts, loaded, &progress_bar(opts), &mut || {})
+    play(opts, loaded, None, &progress_bar(opts), &mut || {})
 }
 
 /// The bar `run` draws on stderr (hidden unless `opts.progress`).
@@ -191,6 +274,7 @@ fn progress_bar(opts: &RunOptions) -> ProgressBar {
 fn play(
     opts: &RunOptions,
     loaded: PerTeam<Option<TeamPolicy>>,
+    resume: Option<Checkpoint>,
     bar: &ProgressBar,
     on_game: &mut dyn FnMut(),
 ) -> Result<RunResult, RunError> {
@@ -206,17 +290,34 @@ fn play(
     let mut totals = [TeamStats::default(), TeamStats::default()];
     let mut collisions_all = 0;
     let mut cycles = 0u64;
+    let (mut first, mut wall_before, mut eval_seconds) = (0, 0.0, 0.0);
+    let mut eval_rows = Vec::new();
+    if let Some(k) = resume {
+        session
+            .continue_from(&k.between)
+            .map_err(|e| RunError::Invalid(format!("{CHECKPOINT_FILE}: {e}")))?;
+        for r in &k.reports {
+            for (acc, s) in totals.iter_mut().zip(&r.stats.teams) {
+                acc.add(s);
+            }
+            collisions_all += r.stats.collisions_all;
+            cycles += u64::from(r.cycles);
+        }
+        games = k.reports;
+        curve = k.curve;
+        eval_rows = k.eval_rows;
+        (first, wall_before, eval_seconds) = (k.done, k.wall_seconds, k.eval_seconds);
+        bar.set_position(u64::from(first));
+    }
     let checkpoints = if opts.learn {
         opts.eval.checkpoints(opts.games)
     } else {
         Vec::new()
     };
-    let mut eval_rows = Vec::new();
-    let mut eval_seconds = 0.0;
-    let mut checkpoint =
-        |session: &Session, done: u32, rows: &mut Vec<EvalRow>| -> Result<(), RunError> {
+    let checkpoint =
+        |session: &Session, done: u32, rows: &mut Vec<EvalRow>| -> Result<f64, RunError> {
             if !checkpoints.contains(&done) {
-                return Ok(());
+                return Ok(0.0);
             }
             let t0 = Instant::now();
             bar.set_message(format!("evaluating the tables of game {done}"));
@@ -226,11 +327,12 @@ fn play(
                     rows.push(evaluate(c, team, p, opponent, done, &opts.eval)?);
                 }
             }
-            eval_seconds += t0.elapsed().as_secs_f64();
-            Ok(())
+            Ok(t0.elapsed().as_secs_f64())
         };
-    checkpoint(&session, 0, &mut eval_rows)?;
-    for g in 0..opts.games {
+    if first == 0 {
+        eval_seconds += checkpoint(&session, 0, &mut eval_rows)?;
+    }
+    for g in first..opts.games {
         let report = session.play_game();
         for (acc, s) in totals.iter_mut().zip(&report.stats.teams) {
             acc.add(s);
@@ -250,12 +352,50 @@ fn play(
             totals[1].goals,
             cycles as f64 / secs
         ));
-        checkpoint(&session, done, &mut eval_rows)?;
+        eval_seconds += checkpoint(&session, done, &mut eval_rows)?;
         bar.inc(1);
         on_game();
+        let interrupted = INTERRUPTED.load(Ordering::SeqCst);
+        if interrupted && !opts.learn {
+            bar.abandon();
+            return Err(RunError::Invalid(format!(
+                "interrupted after game {done}; an eval run keeps no checkpoint"
+            )));
+        }
+        let due = opts.checkpoint_every > 0 && done % opts.checkpoint_every == 0;
+        if opts.learn && done < opts.games && (interrupted || due) {
+            let k = Checkpoint {
+                format: CHECKPOINT_FORMAT.into(),
+                version: CHECKPOINT_VERSION,
+                config: c.clone(),
+                games: opts.games,
+                block: opts.block,
+                eval: opts.eval.clone(),
+                done,
+                between: session.between().expect("a game just ended"),
+                policies: session
+                    .policies()
+                    .each_ref()
+                    .map(|p| p.as_ref().map(|p| p.to_json(&c.state))),
+                reports: games.clone(),
+                curve: curve.clone(),
+                eval_rows: eval_rows.clone(),
+                wall_seconds: wall_before + start.elapsed().as_secs_f64(),
+                eval_seconds,
+            };
+            let json = serde_json::to_vec(&k).expect("a checkpoint always serializes");
+            write_atomic(&opts.out.join(CHECKPOINT_FILE), &json)?;
+            if interrupted {
+                bar.abandon();
+                return Err(RunError::Interrupted {
+                    out: opts.out.clone(),
+                    done,
+                });
+            }
+        }
     }
     bar.finish_and_clear();
-    let wall_seconds = start.elapsed().as_secs_f64();
+    let wall_seconds = wall_before + start.elapsed().as_secs_f64();
     let policies = session.policies().clone();
     let states = policies
         .each_ref()
@@ -356,9 +496,27 @@ pub fn run_with_progress(
     on_game: &mut dyn FnMut(),
 ) -> Result<RunResult, RunError> {
     // Check everything that can fail before the first file is touched.
-    let loaded = prepare(opts)?;
-    claim_out(&opts.out, opts.force)?;
-    let result = play(opts, loaded, &bar, on_game)?;
+    let adopted = match opts.resume {
+        Resume::No => None,
+        Resume::Adopt => Some(read_checkpoint(opts)?),
+        Resume::IfSame => read_checkpoint(opts).ok().filter(|(o, _, _)| {
+            o.config == opts.config
+                && o.games == opts.games
+                && o.block == opts.block
+                && o.eval == opts.eval
+                && opts.learn
+        }),
+    };
+    let (opts, loaded, resume) = match adopted {
+        Some((o, loaded, k)) => (o, loaded, Some(k)),
+        None => {
+            let loaded = prepare(opts)?;
+            claim_out(&opts.out, opts.force)?;
+            (opts.clone(), loaded, None)
+        }
+    };
+    let opts = &opts;
+    let result = play(opts, loaded, resume, &bar, on_game)?;
     let mut csv_out = csv::Writer::from_writer(Vec::new());
     for row in &result.curve {
         csv_out
@@ -390,5 +548,63 @@ pub fn run_with_progress(
     }
     let json = serde_json::to_string_pretty(&result.summary).expect("a summary always serializes");
     write_atomic(&opts.out.join(SUMMARY_FILE), json.as_bytes())?;
+    // The run is finished: its checkpoint says nothing more.
+    let k = opts.out.join(CHECKPOINT_FILE);
+    if k.exists() {
+        fs::remove_file(&k).map_err(FileError::of("cannot remove", &k))?;
+    }
     Ok(result)
+}
+
+/// Reads the checkpoint in `opts.out`: the run's own options (with `opts`' progress and
+/// checkpoint interval), its tables, and where it stands.
+fn read_checkpoint(
+    opts: &RunOptions,
+) -> Result<(RunOptions, PerTeam<Option<TeamPolicy>>, Checkpoint), RunError> {
+    let path = opts.out.join(CHECKPOINT_FILE);
+    if opts.out.join(SUMMARY_FILE).exists() {
+        return Err(RunError::Invalid(format!(
+            "{} holds a finished run (summary.json); there is nothing to resume",
+            opts.out.display()
+        )));
+    }
+    let text = crate::files::read_text(&path)?;
+    let bad = |why: String| RunError::Invalid(format!("{}: {why}", path.display()));
+    let k: Checkpoint =
+        serde_json::from_str(&text).map_err(|e| bad(format!("not a valid checkpoint: {e}")))?;
+    if k.format != CHECKPOINT_FORMAT || k.version != CHECKPOINT_VERSION {
+        return Err(bad(format!(
+            "format {} version {}; this build reads {CHECKPOINT_FORMAT} version {CHECKPOINT_VERSION}",
+            k.format, k.version
+        )));
+    }
+    if k.done == 0 || k.done >= k.games || k.reports.len() != k.done as usize {
+        return Err(bad(format!(
+            "{} games done of {}, with {} reports",
+            k.done,
+            k.games,
+            k.reports.len()
+        )));
+    }
+    let o = RunOptions {
+        config: k.config.clone(),
+        games: k.games,
+        block: k.block,
+        eval: k.eval.clone(),
+        learn: true,
+        load: PerTeam::new(None, None),
+        resume: Resume::Adopt,
+        ..opts.clone()
+    };
+    prepare(&o)?;
+    let mut loaded = PerTeam::new(None, None);
+    for (team, text) in k.policies.pairs() {
+        if let Some(text) = text {
+            loaded[team] = Some(
+                crate::files::parse_policy(text, &o.config, team)
+                    .map_err(|e| bad(format!("the {} tables: {e}", team.name())))?,
+            );
+        }
+    }
+    Ok((o, loaded, k))
 }

@@ -437,6 +437,8 @@ impl Manifest {
             learn: true,
             progress: false,
             eval: self.eval.clone(),
+            checkpoint_every: crate::run::DEFAULT_CHECKPOINT_EVERY,
+            resume: crate::run::Resume::IfSame,
         }
     }
 

@@ -135,6 +135,10 @@ pub struct SimConfig {
     /// robots and a ball sliding on a plane, with no stacks to keep upright: 2 resolve them
     /// without visible overlap, at about half the solver's cost.
     pub solver_iterations: usize,
+    /// Start every game in a fresh rapier world (and the ball unrolled), so a game plays the
+    /// same whatever came before it and a match continued from a checkpoint keeps its bits.
+    /// `false`: rapier's caches carry over from game to game (the earlier behaviour).
+    pub fresh_physics_each_game: bool,
     /// How far a robot sees other robots (m); `None` sees the whole pitch.
     pub view_range_m: Option<f32>,
     /// Robot and kick physics.
@@ -181,6 +185,7 @@ impl Default for SimConfig {
             steps_per_cycle: 6,
             physics_hz: 60.0,
             solver_iterations: 2,
+            fresh_physics_each_game: true,
             view_range_m: Some(1.0),
             robot: RobotParams::default(),
             noise: Noise::default(),

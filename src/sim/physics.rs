@@ -79,7 +79,9 @@ pub(super) fn plugin(app: &mut App) {
 /// checkpoint in a new session would drift from the uninterrupted one within a second.
 /// It costs one rebuild of a few dozen bodies per game.
 pub(super) fn fresh_world_at_game_start(world: &mut World) {
-    if world.resource::<MatchState>().step != 0 {
+    if world.resource::<MatchState>().step != 0
+        || !world.resource::<MatchConfig>().fresh_physics_each_game
+    {
         return;
     }
     let mut contexts = world.query::<&mut RapierContextSimulation>();

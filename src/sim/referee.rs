@@ -154,7 +154,9 @@ fn apply_control(
         place_ball(&mut ball, Vec2::ZERO);
         // Unrolled as at the first kick-off, so a game starts the same however many came
         // before it (a match continued from a checkpoint plays the same bits).
-        ball.0.rotation = Quat::IDENTITY;
+        if config.fresh_physics_each_game {
+            ball.0.rotation = Quat::IDENTITY;
+        }
         interrupt(&mut tracker, &mut stats);
         tracker.cycles_untouched = 0;
     }

@@ -338,6 +338,11 @@ impl Session {
         if self.steps > 0 {
             return Err("a session continues a match only before its first step".into());
         }
+        if !self.config().fresh_physics_each_game {
+            return Err(
+                "continuing a match needs `fresh_physics_each_game: true` in the config".into(),
+            );
+        }
         let world = self.world_mut();
         let mut q = world.query::<(&Robot, &mut RobotRng)>();
         let mut ids: Vec<RobotId> = q.iter(world).map(|(r, _)| r.id).collect();

@@ -3,7 +3,7 @@
 
 use aspl_soccer::logic::config::{SimConfig, TeamKind};
 use aspl_soccer::logic::team::PerTeam;
-use aspl_soccer::run::{EvalOptions, RunOptions};
+use aspl_soccer::run::{EvalOptions, Resume, RunOptions};
 use std::path::PathBuf;
 
 /// A config of `size` a side with the given kinds and short games.
@@ -32,5 +32,7 @@ pub fn options(config: SimConfig, games: u32, out: PathBuf) -> RunOptions {
         learn: true,
         progress: false,
         eval: EvalOptions::off(),
+        checkpoint_every: 0,
+        resume: Resume::No,
     }
 }
