@@ -61,6 +61,14 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 #[cfg(feature = "gui")]
 fn run_app(a: AppArgs) -> Result<()> {
     use aspl_soccer::front::Speed;
+    // Without a display winit panics deep inside the window's construction; say why first.
+    #[cfg(target_os = "linux")]
+    if let Some(problem) = aspl_soccer::app::display_problem(
+        std::env::var_os("DISPLAY").as_deref(),
+        std::env::var_os("WAYLAND_DISPLAY").as_deref(),
+    ) {
+        anyhow::bail!(problem);
+    }
     let speed = a.speed.as_deref().map(|s| match s {
         "4x" => Speed::X4,
         "16x" => Speed::X16,

@@ -4,10 +4,20 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 fn cli(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aspl-soccer"))
-        .args(args)
-        .output()
-        .unwrap()
+    cli_env(args, &[])
+}
+
+/// Runs with these environment variables set (`Some`) or removed (`None`).
+fn cli_env(args: &[&str], env: &[(&str, Option<&str>)]) -> Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_aspl-soccer"));
+    command.args(args);
+    for (key, value) in env {
+        match value {
+            Some(v) => command.env(key, v),
+            None => command.env_remove(key),
+        };
+    }
+    command.output().unwrap()
 }
 
 fn stderr(o: &Output) -> String {
@@ -16,13 +26,19 @@ fn stderr(o: &Output) -> String {
 
 /// Runs and expects failure with every `needle` in stderr.
 fn fails_with(args: &[&str], needles: &[&str]) {
-    let o = cli(args);
+    fails_with_env(args, &[], needles);
+}
+
+/// Runs in `env` (see [`cli_env`]) and expects failure with every `needle` in stderr.
+fn fails_with_env(args: &[&str], env: &[(&str, Option<&str>)], needles: &[&str]) -> Output {
+    let o = cli_env(args, env);
     let e = stderr(&o);
     assert!(!o.status.success(), "{args:?} should fail");
     assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
     for n in needles {
         assert!(e.contains(n), "{args:?}: `{n}` not in: {e}");
     }
+    o
 }
 
 fn train(out: &Path, extra: &[&str]) -> Output {
@@ -230,6 +246,32 @@ fn bad_flags_are_named() {
         ],
         &["/nonexistent/p.json"],
     );
+}
+
+/// Without a display the app says what to do instead of panicking inside winit.
+#[cfg(all(feature = "gui", target_os = "linux"))]
+#[test]
+fn the_app_without_a_display_says_so() {
+    let args = ["--frames", "1"];
+    for empty in [None, Some("")] {
+        let o = fails_with_env(
+            &args,
+            &[("DISPLAY", empty), ("WAYLAND_DISPLAY", empty)],
+            &[
+                "error: no display: DISPLAY and WAYLAND_DISPLAY are unset",
+                "xvfb-run",
+                "aspl-soccer train",
+            ],
+        );
+        assert_eq!(o.status.code(), Some(1), "as the other commands' errors");
+    }
+    // The window speaks X11 only: a Wayland session needs XWayland's DISPLAY.
+    let o = fails_with_env(
+        &args,
+        &[("DISPLAY", None), ("WAYLAND_DISPLAY", Some("wayland-0"))],
+        &["no X11 display", "XWayland", "xvfb-run"],
+    );
+    assert_eq!(o.status.code(), Some(1));
 }
 
 #[test]

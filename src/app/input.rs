@@ -6,7 +6,8 @@ use bevy::prelude::*;
 use bevy_egui::input::EguiWantsInput;
 
 use super::{AppSystems, Overlays, ViewCache, cursor_on_pitch, robot_at};
-use crate::front::{Front, UiAction};
+use crate::front::{Front, RobotView, UiAction};
+use crate::logic::pitch::RobotId;
 
 /// Whether the help overlay is open (F1).
 #[derive(Resource, Clone, Copy, Debug, Default)]
@@ -113,8 +114,62 @@ fn keys(
     }
 }
 
-/// A press on the ball starts a drag that moves it until release; a press elsewhere selects
-/// the robot under the cursor.
+/// Within this distance of the ball's centre a press grabs the ball (m).
+const BALL_GRAB_M: f32 = 0.06;
+
+/// What the left button does in one frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Click {
+    /// Select this robot.
+    select: Option<RobotId>,
+    /// Move the ball here.
+    place_ball: Option<Vec2>,
+    /// A ball drag goes on into the next frame.
+    dragging: bool,
+}
+
+/// The left button's frame, as [`ButtonInput`] reports it: `just_pressed`, `pressed`, and
+/// whether egui wants the pointer, the cursor on the pitch (m), the ball, the robots, and
+/// whether a ball drag was going on. A press on the ball starts a drag that moves it until
+/// release; a press elsewhere selects the robot under the cursor. A press released within
+/// the same frame (a click shorter than a frame) is `just_pressed` but no longer `pressed`:
+/// it still selects, or moves the ball once.
+fn click(
+    just_pressed: bool,
+    pressed: bool,
+    over_panel: bool,
+    at: Option<Vec2>,
+    ball: Vec2,
+    robots: &[RobotView],
+    dragging: bool,
+) -> Click {
+    if !(pressed || just_pressed) || (over_panel && !dragging) {
+        return Click::default();
+    }
+    // Off the pitch a drag waits for the cursor to come back.
+    let Some(at) = at else {
+        return Click {
+            dragging: dragging && pressed,
+            ..default()
+        };
+    };
+    let mut dragging = dragging;
+    let mut select = None;
+    if just_pressed {
+        if at.distance(ball) < BALL_GRAB_M {
+            dragging = true;
+        } else {
+            select = robot_at(robots, at);
+        }
+    }
+    Click {
+        select,
+        place_ball: dragging.then_some(at),
+        dragging: dragging && pressed,
+    }
+}
+
+/// A click selects the robot under the cursor; a press on the ball drags it (see [`click`]).
 fn mouse(
     buttons: Res<ButtonInput<MouseButton>>,
     wants: Res<EguiWantsInput>,
@@ -124,24 +179,189 @@ fn mouse(
     mut front: NonSendMut<Front>,
     mut dragging: Local<bool>,
 ) {
-    if !buttons.pressed(MouseButton::Left) {
-        *dragging = false;
-        return;
+    let c = click(
+        buttons.just_pressed(MouseButton::Left),
+        buttons.pressed(MouseButton::Left),
+        wants.wants_any_pointer_input(),
+        cursor_on_pitch(&window, (camera.0, camera.1)),
+        cache.ball,
+        &cache.robots,
+        *dragging,
+    );
+    *dragging = c.dragging;
+    if let Some(id) = c.select {
+        front.apply(UiAction::Select(Some(id)));
     }
-    if wants.wants_any_pointer_input() && !*dragging {
-        return;
-    }
-    let Some(at) = cursor_on_pitch(&window, (camera.0, camera.1)) else {
-        return;
-    };
-    if buttons.just_pressed(MouseButton::Left) {
-        if at.distance(cache.ball) < 0.06 {
-            *dragging = true;
-        } else if let Some(id) = robot_at(&cache.robots, at) {
-            front.apply(UiAction::Select(Some(id)));
-        }
-    }
-    if *dragging {
+    if let Some(at) = c.place_ball {
         front.apply(UiAction::PlaceBall(at));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use bevy::camera::{CameraProjection, OrthographicProjection, RenderTargetInfo};
+    use bevy::input::ButtonState;
+    use bevy::input::mouse::MouseButtonInput;
+
+    use super::*;
+    use crate::logic::config::SimConfig;
+    use crate::logic::pitch::Team;
+    use crate::sim::SimControl;
+
+    const SIZE: UVec2 = UVec2::new(800, 600);
+
+    /// The `mouse` system in an app with input but no window backend: a `Window` entity
+    /// with the cursor at its centre, and a camera looking at `at`, so the cursor is on `at`.
+    fn app_looking_at(at: Vec2) -> App {
+        let front = Front::new(SimConfig::default(), [None, None]).unwrap();
+        let mut app = App::new();
+        app.add_plugins((MinimalPlugins, bevy::input::InputPlugin));
+        app.init_resource::<EguiWantsInput>();
+        let mut front = front;
+        app.insert_resource(ViewCache {
+            robots: front.robots(),
+            ball: front.ball(),
+            pitch: front.pitch(),
+            frame: 0,
+        });
+        app.insert_non_send(front);
+        app.add_systems(Update, mouse);
+        let mut window = Window::default();
+        window.resolution.set_physical_resolution(SIZE.x, SIZE.y);
+        window.resolution.set_scale_factor(1.0);
+        window.set_cursor_position(Some(SIZE.as_vec2() / 2.0));
+        let window = app.world_mut().spawn(window).id();
+        let mut camera = Camera::default();
+        camera.computed.target_info = Some(RenderTargetInfo {
+            physical_size: SIZE,
+            scale_factor: 1.0,
+        });
+        let mut projection = OrthographicProjection::default_2d();
+        projection.update(SIZE.x as f32, SIZE.y as f32);
+        camera.computed.clip_from_view = projection.get_clip_from_view();
+        app.world_mut()
+            .spawn((camera, GlobalTransform::from_translation(at.extend(0.0))));
+        app.insert_resource(TestWindow(window));
+        app
+    }
+
+    #[derive(Resource)]
+    struct TestWindow(Entity);
+
+    fn button(app: &mut App, state: ButtonState) {
+        let window = app.world().resource::<TestWindow>().0;
+        app.world_mut().write_message(MouseButtonInput {
+            button: MouseButton::Left,
+            state,
+            window,
+        });
+    }
+
+    fn look_at(app: &mut App, at: Vec2) {
+        let mut q = app.world_mut().query::<&mut GlobalTransform>();
+        *q.single_mut(app.world_mut()).unwrap() = GlobalTransform::from_translation(at.extend(0.0));
+    }
+
+    fn yellow_robot(app: &App) -> RobotView {
+        let robots = &app.world().resource::<ViewCache>().robots;
+        robots
+            .iter()
+            .find(|r| r.id.team == Team::Yellow)
+            .unwrap()
+            .clone()
+    }
+
+    #[test]
+    fn a_press_and_release_in_one_frame_selects_the_robot_under_the_cursor() {
+        let mut app = app_looking_at(Vec2::ZERO);
+        let target = yellow_robot(&app);
+        look_at(&mut app, target.pos);
+        assert_ne!(app.world().non_send::<Front>().selected, Some(target.id));
+        button(&mut app, ButtonState::Pressed);
+        button(&mut app, ButtonState::Released);
+        app.update();
+        let buttons = app.world().resource::<ButtonInput<MouseButton>>();
+        assert!(
+            buttons.just_pressed(MouseButton::Left) && !buttons.pressed(MouseButton::Left),
+            "the frame a click shorter than a frame gives"
+        );
+        assert_eq!(app.world().non_send::<Front>().selected, Some(target.id));
+    }
+
+    #[test]
+    fn a_press_on_the_ball_drags_it_until_release() {
+        let ball = Vec2::ZERO;
+        let mut app = app_looking_at(ball);
+        app.world_mut().resource_mut::<ViewCache>().ball = ball;
+        let place = |app: &App| {
+            app.world()
+                .non_send::<Front>()
+                .world()
+                .resource::<SimControl>()
+                .place_ball
+        };
+        button(&mut app, ButtonState::Pressed);
+        app.update();
+        assert_eq!(place(&app), Some(ball));
+        let to = Vec2::new(0.3, -0.2);
+        look_at(&mut app, to);
+        app.update();
+        let got = place(&app).unwrap();
+        assert!(got.distance(to) < 1e-4, "held: the ball follows, {got}");
+        button(&mut app, ButtonState::Released);
+        app.update();
+        look_at(&mut app, Vec2::new(-0.3, 0.2));
+        app.update();
+        let got = place(&app).unwrap();
+        assert!(got.distance(to) < 1e-4, "released: the ball stays, {got}");
+    }
+
+    #[test]
+    fn click_decides_select_drag_and_nothing() {
+        let robot = RobotView {
+            pos: Vec2::new(0.5, 0.0),
+            ..yellow_robot(&app_looking_at(Vec2::ZERO))
+        };
+        let (id, on_robot) = (robot.id, Some(robot.pos));
+        let robots = [robot];
+        let ball = Vec2::ZERO;
+        // A click inside one frame, and a press that is still held, both select.
+        for pressed in [false, true] {
+            let c = click(true, pressed, false, on_robot, ball, &robots, false);
+            assert_eq!(c.select, Some(id), "pressed {pressed}");
+            assert!(!c.dragging && c.place_ball.is_none());
+        }
+        // Holding the button after the press selects nothing more.
+        assert_eq!(
+            click(false, true, false, on_robot, ball, &robots, false),
+            Click::default()
+        );
+        // Over the panel, nothing.
+        assert_eq!(
+            click(true, false, true, on_robot, ball, &robots, false),
+            Click::default()
+        );
+        // On the ball: a drag while held, one move for a click inside one frame.
+        let c = click(true, true, false, Some(ball), ball, &robots, false);
+        assert_eq!((c.place_ball, c.dragging), (Some(ball), true));
+        let c = click(true, false, false, Some(ball), ball, &robots, false);
+        assert_eq!((c.place_ball, c.dragging), (Some(ball), false));
+        // A drag goes on over the panel and off the pitch, and ends on release.
+        let c = click(
+            false,
+            true,
+            true,
+            Some(on_robot.unwrap()),
+            ball,
+            &robots,
+            true,
+        );
+        assert_eq!((c.place_ball, c.dragging, c.select), (on_robot, true, None));
+        let c = click(false, true, false, None, ball, &robots, true);
+        assert_eq!((c.place_ball, c.dragging), (None, true));
+        assert_eq!(
+            click(false, false, false, on_robot, ball, &robots, true),
+            Click::default()
+        );
     }
 }

@@ -192,6 +192,35 @@ struct Capture {
     saved: Option<Result<(), String>>,
 }
 
+/// Why the desktop app cannot open its window, if the environment already tells: on Linux
+/// the window needs an X server named by `DISPLAY`, because the `gui` feature builds winit
+/// with X11 only (a Wayland session serves it through XWayland, which sets `DISPLAY`).
+/// `display` and `wayland` are the values of `DISPLAY` and `WAYLAND_DISPLAY`; empty counts
+/// as unset. Checked before the window is built, where winit would panic instead. A
+/// `DISPLAY` that names no running server, or a machine without a Vulkan or GL driver,
+/// still ends in winit's or Bevy's panic: neither offers a way to ask first.
+#[cfg(target_os = "linux")]
+pub fn display_problem(
+    display: Option<&std::ffi::OsStr>,
+    wayland: Option<&std::ffi::OsStr>,
+) -> Option<String> {
+    let set = |v: Option<&std::ffi::OsStr>| v.is_some_and(|v| !v.is_empty());
+    const ELSE: &str = "run it under `xvfb-run` (`xvfb-run -a aspl-soccer`), \
+                        or use `aspl-soccer train` for headless work (see --help)";
+    match (set(display), set(wayland)) {
+        (true, _) => None,
+        (false, false) => Some(format!(
+            "no display: DISPLAY and WAYLAND_DISPLAY are unset. Run the app in a desktop \
+             session, or {ELSE}."
+        )),
+        (false, true) => Some(format!(
+            "no X11 display: DISPLAY is unset, and this build opens its window through X11 \
+             only (WAYLAND_DISPLAY is set, but Wayland support is not built in). Run the app \
+             with XWayland's DISPLAY (most Wayland desktops set it), or {ELSE}."
+        )),
+    }
+}
+
 /// Runs the app until its window closes (or `--frames` are done).
 pub fn run(options: AppOptions) -> AppExit {
     let mut front = Front::with_embedded_policies();
@@ -486,5 +515,38 @@ mod tests {
         assert!(problems[0].contains("team-size=40"), "{problems:?}");
         assert!(problems[1].contains("speed=fast"), "{problems:?}");
         assert!(problems[2].contains("colour=red"), "{problems:?}");
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_window_needs_an_x11_display() {
+        use std::ffi::OsStr;
+        let x11 = Some(OsStr::new(":0"));
+        let wayland = Some(OsStr::new("wayland-0"));
+        let empty = Some(OsStr::new(""));
+        assert_eq!(display_problem(x11, None), None);
+        assert_eq!(display_problem(x11, wayland), None, "XWayland");
+        for (display, way) in [(None, None), (empty, None), (None, empty), (empty, empty)] {
+            let e = display_problem(display, way).unwrap();
+            assert!(
+                e.starts_with("no display: DISPLAY and WAYLAND_DISPLAY are unset"),
+                "{e}"
+            );
+            assert!(
+                e.contains("xvfb-run") && e.contains("aspl-soccer train"),
+                "{e}"
+            );
+        }
+        for display in [None, empty] {
+            let e = display_problem(display, wayland).unwrap();
+            assert!(
+                e.starts_with("no X11 display") && e.contains("XWayland"),
+                "{e}"
+            );
+            assert!(
+                e.contains("xvfb-run") && e.contains("aspl-soccer train"),
+                "{e}"
+            );
+        }
     }
 }

@@ -1,6 +1,6 @@
-//! The egui side panel (match, weights, learning, live plots, robot inspector, files), the
-//! labels drawn over the pitch, and the help overlay. The panel only sends [`UiAction`]s to
-//! the [`Front`] and edits its draft config.
+//! The egui side panel (match, robot inspector, overlays, weights, learning, live plots,
+//! files), the labels drawn over the pitch, and the help overlay. The panel only sends
+//! [`UiAction`]s to the [`Front`] and edits its draft config.
 
 use bevy::prelude::*;
 use bevy_egui::{EguiContexts, EguiPrimaryContextPass, egui};
@@ -12,7 +12,7 @@ use super::{FrameStats, Overlays, PanelWidth, ViewCache};
 use crate::front::{Front, Speed, UiAction};
 use crate::logic::aspl::{DP, FP, LEVELS, Level};
 use crate::logic::config::TeamKind;
-use crate::logic::pitch::Team;
+use crate::logic::pitch::{RobotId, Team};
 use crate::run::{CurveRow, curve_row};
 
 /// Team sizes the panel offers.
@@ -20,7 +20,8 @@ const TEAM_SIZES: [usize; 4] = [1, 3, 5, 11];
 /// Games per point of the learning curves (the paper's block).
 const BLOCK: usize = 20;
 
-/// The panel's own state: file paths being typed, the seed field.
+/// The panel's own state: file paths being typed, the seed field, the selection the
+/// inspector last showed.
 #[derive(Resource, Clone, Debug)]
 pub struct PanelState {
     #[cfg_attr(
@@ -34,6 +35,10 @@ pub struct PanelState {
     )]
     policy_paths: [String; 2],
     seed_text: String,
+    /// The selection of the last frame; `None` before the first.
+    inspected: Option<Option<RobotId>>,
+    /// The inspector is opening after a new selection and scrolls into view until fully open.
+    revealing: bool,
 }
 
 impl Default for PanelState {
@@ -42,6 +47,8 @@ impl Default for PanelState {
             config_path: "aspl-soccer.ron".into(),
             policy_paths: ["blue.policy.json".into(), "yellow.policy.json".into()],
             seed_text: String::new(),
+            inspected: None,
+            revealing: false,
         }
     }
 }
@@ -80,40 +87,85 @@ fn panel(
             .layer_id(egui::LayerId::background())
             .max_rect(ctx.viewport_rect()),
     );
-    let response = egui::Panel::right("panel")
-        .resizable(true)
-        .default_size(380.0)
-        .show(&mut root, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                header(ui, &mut front, &stats, &mut help);
-                egui::CollapsingHeader::new("Match")
-                    .default_open(true)
-                    .show(ui, |ui| match_section(ui, &mut front, &mut state));
-                egui::CollapsingHeader::new("Overlays")
-                    .default_open(false)
-                    .show(ui, |ui| overlay_section(ui, &mut overlays));
-                egui::CollapsingHeader::new("Weights and rule ε")
-                    .default_open(false)
-                    .show(ui, |ui| weights_section(ui, &mut front));
-                egui::CollapsingHeader::new("Learning")
-                    .default_open(false)
-                    .show(ui, |ui| learning_section(ui, &mut front, &cache));
-                egui::CollapsingHeader::new("Live plots")
-                    .default_open(true)
-                    .show(ui, |ui| plots_section(ui, &front));
-                egui::CollapsingHeader::new("Robot inspector")
-                    .default_open(true)
-                    .show(ui, |ui| inspector_section(ui, &mut front));
-                egui::CollapsingHeader::new("Files")
-                    .default_open(false)
-                    .show(ui, |ui| files_section(ui, &mut front, &mut state));
-            });
-        });
-    let w = response.response.rect.width();
+    let w = draw_panel(
+        &mut root,
+        &mut front,
+        &mut state,
+        &mut overlays,
+        &mut help,
+        &stats,
+        &cache,
+    );
     if (width.0 - w).abs() > 0.5 {
         width.0 = w;
     }
     Ok(())
+}
+
+/// Whether a new selection should open the inspector and bring it into view: the selection
+/// changed to a robot (a click, Tab) since the last frame. Not on the first frame, where
+/// the panel starts at its top with the first robot selected.
+fn reveal_inspector(selected: Option<RobotId>, inspected: &mut Option<Option<RobotId>>) -> bool {
+    let changed = selected.is_some() && inspected.is_some_and(|last| last != selected);
+    *inspected = Some(selected);
+    changed
+}
+
+/// The side panel in `root`; returns its width (logical pixels).
+fn draw_panel(
+    root: &mut egui::Ui,
+    front: &mut Front,
+    state: &mut PanelState,
+    overlays: &mut Overlays,
+    help: &mut HelpOpen,
+    stats: &FrameStats,
+    cache: &ViewCache,
+) -> f32 {
+    if reveal_inspector(front.selected, &mut state.inspected) {
+        state.revealing = true;
+    }
+    let response = egui::Panel::right("panel")
+        .resizable(true)
+        .default_size(380.0)
+        .show(root, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                header(ui, front, stats, help);
+                egui::CollapsingHeader::new("Match")
+                    .default_open(true)
+                    .show(ui, |ui| match_section(ui, front, state));
+                // Right below the match, so that what a click selects is in sight.
+                let inspector = egui::CollapsingHeader::new("Robot inspector")
+                    .default_open(true)
+                    .open(state.revealing.then_some(true))
+                    .show(ui, |ui| inspector_section(ui, front));
+                if state.revealing {
+                    // While the body unfolds its rect grows: scroll each frame until it is
+                    // fully open, just enough to show all of it (or its top, if taller).
+                    let mut rect = inspector.header_response.rect;
+                    if let Some(body) = &inspector.body_response {
+                        rect = rect.union(body.rect);
+                    }
+                    ui.scroll_to_rect(rect, None);
+                    state.revealing = !inspector.fully_open();
+                }
+                egui::CollapsingHeader::new("Overlays")
+                    .default_open(false)
+                    .show(ui, |ui| overlay_section(ui, overlays));
+                egui::CollapsingHeader::new("Weights and rule ε")
+                    .default_open(false)
+                    .show(ui, |ui| weights_section(ui, front));
+                egui::CollapsingHeader::new("Learning")
+                    .default_open(false)
+                    .show(ui, |ui| learning_section(ui, front, cache));
+                egui::CollapsingHeader::new("Live plots")
+                    .default_open(true)
+                    .show(ui, |ui| plots_section(ui, front));
+                egui::CollapsingHeader::new("Files")
+                    .default_open(false)
+                    .show(ui, |ui| files_section(ui, front, state));
+            });
+        });
+    response.response.rect.width()
 }
 
 fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut HelpOpen) {
@@ -462,8 +514,26 @@ fn eval_plot(ui: &mut egui::Ui, front: &Front) {
         });
 }
 
+/// What stands in for a learning curve with no line to draw, given each team's number of
+/// points and the games played; `None`: draw the plot. A line needs two points, one per
+/// block of [`BLOCK`] games (the last one partial), so the curves fill in after the first
+/// block (a lone first point would be a dot). A block without shots or passes has no
+/// success rate, so those curves can wait longer.
+fn empty_curve_note(points: [usize; 2], games: usize) -> Option<String> {
+    if points.iter().any(|&n| n >= 2) {
+        None
+    } else if games <= BLOCK {
+        Some(format!(
+            "fills in after the first block of {BLOCK} games ({games} of {BLOCK} played)"
+        ))
+    } else {
+        Some("no line yet: fewer than two blocks with data".into())
+    }
+}
+
 fn plots_section(ui: &mut egui::Ui, front: &Front) {
     let log = front.log();
+    let games = log.len();
     // The rows `train` writes to curve.csv, one per block (the last one partial).
     let rows: Vec<CurveRow> = log
         .chunks(BLOCK)
@@ -471,65 +541,80 @@ fn plots_section(ui: &mut egui::Ui, front: &Front) {
         .map(|(i, c)| curve_row(i as u32 + 1, (i * BLOCK + c.len()) as u32, c))
         .collect();
     let pct = |v: Option<f64>| v.map(|x| 100.0 * x);
+    let count = |v: u32| Some(f64::from(v));
+    // (title, plot id, y axis, points per team)
+    let curves = [
+        (
+            "Goals per block (the paper's figures 4 to 6)",
+            "goals",
+            "goals",
+            series(&rows, |r| [count(r.blue_goals), count(r.yellow_goals)]),
+        ),
+        (
+            "Shot success, % of shots",
+            "shots",
+            "%",
+            series(&rows, |r| {
+                [pct(r.blue_shot_success), pct(r.yellow_shot_success)]
+            }),
+        ),
+        (
+            "Pass success, % of passes",
+            "passes",
+            "%",
+            series(&rows, |r| {
+                [pct(r.blue_pass_success), pct(r.yellow_pass_success)]
+            }),
+        ),
+        (
+            "Own-team collisions per block",
+            "collisions",
+            "collisions",
+            series(&rows, |r| {
+                [count(r.blue_collisions), count(r.yellow_collisions)]
+            }),
+        ),
+        (
+            "Q-table states visited (at each block's end)",
+            "states",
+            "states",
+            series(&rows, |r| {
+                [
+                    Some(r.blue_states_visited as f64),
+                    Some(r.yellow_states_visited as f64),
+                ]
+            }),
+        ),
+    ];
     ui.label(format!(
-        "{} games played; points are blocks of {BLOCK} games (the last one partial).",
-        log.len()
+        "{games} games played; points are blocks of {BLOCK} games (the last one partial)."
     ));
-    ui.label("Goals per block (the paper's figures 4 to 6)");
-    two_lines(
-        ui,
-        "goals",
-        "goals",
-        series(&rows, |r| {
-            [
-                Some(f64::from(r.blue_goals)),
-                Some(f64::from(r.yellow_goals)),
-            ]
-        }),
-    );
-    ui.label("Shot success, % of shots");
-    two_lines(
-        ui,
-        "shots",
-        "%",
-        series(&rows, |r| {
-            [pct(r.blue_shot_success), pct(r.yellow_shot_success)]
-        }),
-    );
-    ui.label("Pass success, % of passes");
-    two_lines(
-        ui,
-        "passes",
-        "%",
-        series(&rows, |r| {
-            [pct(r.blue_pass_success), pct(r.yellow_pass_success)]
-        }),
-    );
-    ui.label("Own-team collisions per block");
-    two_lines(
-        ui,
-        "collisions",
-        "collisions",
-        series(&rows, |r| {
-            [
-                Some(f64::from(r.blue_collisions)),
-                Some(f64::from(r.yellow_collisions)),
-            ]
-        }),
-    );
-    eval_plot(ui, front);
-    ui.label("Q-table states visited (at each block's end)");
-    two_lines(
-        ui,
-        "states",
-        "states",
-        series(&rows, |r| {
-            [
-                Some(r.blue_states_visited as f64),
-                Some(r.yellow_states_visited as f64),
-            ]
-        }),
-    );
+    if games <= BLOCK {
+        // Every curve still waits for its second point (see `empty_curve_note`): one line
+        // for all of them.
+        ui.label(format!(
+            "The curves per block (goals, shot and pass success, own-team collisions, \
+             Q-table states) fill in after the first block of {BLOCK} games \
+             ({games} of {BLOCK} played)."
+        ));
+        eval_plot(ui, front);
+    } else {
+        for (i, (title, id, y_label, points)) in curves.into_iter().enumerate() {
+            // The evaluation sits where it always did, before the states visited.
+            if i == 4 {
+                eval_plot(ui, front);
+            }
+            match empty_curve_note(points.each_ref().map(Vec::len), games) {
+                Some(note) => {
+                    ui.label(format!("{title}: {note}"));
+                }
+                None => {
+                    ui.label(title);
+                    two_lines(ui, id, y_label, points);
+                }
+            }
+        }
+    }
     ui.label("Levels chosen, % of decisions (all games and this one)");
     let current = front.game_stats().clone();
     Plot::new("levels")
@@ -765,4 +850,216 @@ fn help(mut contexts: EguiContexts, mut open: ResMut<HelpOpen>) -> Result {
         });
     open.0 = still_open;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::logic::config::SimConfig;
+
+    /// The panel drawn headless into an egui context of `size` (logical pixels), frame by
+    /// frame at 60 Hz, with a fresh default match.
+    struct Panel {
+        ctx: egui::Context,
+        size: egui::Vec2,
+        time: f64,
+        front: Front,
+        state: PanelState,
+        overlays: Overlays,
+        help: HelpOpen,
+        shapes: Vec<egui::epaint::ClippedShape>,
+        /// Pointer events for the next frame.
+        events: Vec<egui::Event>,
+    }
+
+    impl Panel {
+        fn new(w: f32, h: f32) -> Panel {
+            Panel {
+                ctx: egui::Context::default(),
+                size: egui::vec2(w, h),
+                time: 0.0,
+                front: Front::new(SimConfig::default(), [None, None]).unwrap(),
+                state: PanelState::default(),
+                overlays: Overlays::default(),
+                help: HelpOpen::default(),
+                shapes: Vec::new(),
+                events: Vec::new(),
+            }
+        }
+
+        fn frames(&mut self, n: usize) {
+            let cache = ViewCache {
+                robots: self.front.robots(),
+                ball: self.front.ball(),
+                pitch: self.front.pitch(),
+                frame: 0,
+            };
+            for _ in 0..n {
+                self.time += 1.0 / 60.0;
+                let input = egui::RawInput {
+                    screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, self.size)),
+                    time: Some(self.time),
+                    predicted_dt: 1.0 / 60.0,
+                    events: std::mem::take(&mut self.events),
+                    ..Default::default()
+                };
+                let mut out = self.ctx.run_ui(input, |ui| {
+                    draw_panel(
+                        ui,
+                        &mut self.front,
+                        &mut self.state,
+                        &mut self.overlays,
+                        &mut self.help,
+                        &FrameStats::default(),
+                        &cache,
+                    );
+                });
+                self.shapes = std::mem::take(&mut out.shapes);
+                // No renderer takes the font atlas.
+                out.textures_delta.clear();
+            }
+        }
+
+        /// A left click at `at`: the press and the release one frame apart.
+        fn click(&mut self, at: egui::Pos2) {
+            let button = |pressed| egui::Event::PointerButton {
+                pos: at,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: Default::default(),
+            };
+            self.events = vec![egui::Event::PointerMoved(at), button(true)];
+            self.frames(1);
+            self.events = vec![button(false)];
+            self.frames(1);
+        }
+
+        /// The on-screen rect of the text that starts with `start`, if it is drawn inside its
+        /// clip rect (not scrolled out of sight) and on the screen.
+        fn visible(&self, start: &str) -> Option<egui::Rect> {
+            fn texts(shape: &egui::Shape, clip: egui::Rect, out: &mut Vec<(String, egui::Rect)>) {
+                match shape {
+                    egui::Shape::Text(t) => {
+                        let rect = t.galley.rect.translate(t.pos.to_vec2());
+                        out.push((t.galley.text().to_owned(), rect.intersect(clip)));
+                    }
+                    egui::Shape::Vec(v) => v.iter().for_each(|s| texts(s, clip, out)),
+                    _ => {}
+                }
+            }
+            let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, self.size);
+            let mut found = Vec::new();
+            for c in &self.shapes {
+                texts(&c.shape, c.clip_rect.intersect(screen), &mut found);
+            }
+            found
+                .into_iter()
+                .find(|(text, rect)| text.starts_with(start) && rect.height() > 4.0)
+                .map(|(_, rect)| rect)
+        }
+    }
+
+    #[test]
+    fn the_selected_robot_is_inspected_in_sight_and_empty_plots_say_why() {
+        let mut p = Panel::new(1280.0, 800.0);
+        p.frames(5);
+        assert!(
+            p.visible("aspl-soccer").is_some(),
+            "the panel starts at its top"
+        );
+        let selected = p.front.selected.unwrap();
+        let who = format!("{} {}", selected.team.name(), selected.number);
+        for text in [
+            who.as_str(),
+            "state ",
+            "RP_Q ",
+            "level ",
+            "Q-values of this level",
+        ] {
+            assert!(p.visible(text).is_some(), "`{text}` is out of sight");
+        }
+        assert!(
+            p.visible("The curves per block (goals, shot and pass success, own-team collisions, Q-table states) fill in after the first block of 20 games (0 of 20 played).").is_some(),
+            "no game played: the curve says when it fills in"
+        );
+    }
+
+    #[test]
+    fn a_new_selection_opens_the_inspector_and_scrolls_it_into_view() {
+        // Short enough that the inspector's Q-table is below the fold at the panel's top.
+        let mut p = Panel::new(1280.0, 420.0);
+        p.frames(5);
+        assert!(
+            p.visible("aspl-soccer").is_some(),
+            "the panel starts at its top"
+        );
+        assert!(
+            p.visible("+90°").is_none(),
+            "the table's last row starts out of sight"
+        );
+        p.front.apply(UiAction::Select(Some(RobotId {
+            team: Team::Yellow,
+            number: 2,
+        })));
+        p.frames(30);
+        assert!(
+            p.visible("yellow 2 (").is_some(),
+            "the new selection's name is in sight"
+        );
+        assert!(
+            p.visible("+90°").is_some(),
+            "the table's last row is in sight"
+        );
+        // Once shown, the panel scrolls no more by itself.
+        p.frames(10);
+        assert!(p.visible("+90°").is_some());
+        // Closed by hand, the inspector stays closed until the next selection opens it.
+        let header = p.visible("Robot inspector").unwrap();
+        p.click(header.center());
+        p.frames(30);
+        assert!(
+            p.visible("state ").is_none(),
+            "the click closes the inspector"
+        );
+        p.front.apply(UiAction::SelectNext);
+        p.frames(30);
+        assert!(
+            p.visible("yellow 3 (").is_some(),
+            "the next selection opens it"
+        );
+        assert!(p.visible("+90°").is_some());
+    }
+
+    #[test]
+    fn reveal_only_on_a_new_selection_after_the_first_frame() {
+        let id = |number| {
+            Some(RobotId {
+                team: Team::Blue,
+                number,
+            })
+        };
+        let mut seen = None;
+        assert!(!reveal_inspector(id(1), &mut seen), "first frame");
+        assert!(!reveal_inspector(id(1), &mut seen), "unchanged");
+        assert!(reveal_inspector(id(2), &mut seen), "a click");
+        assert!(!reveal_inspector(None, &mut seen), "deselected");
+        assert!(reveal_inspector(id(2), &mut seen), "selected again");
+    }
+
+    #[test]
+    fn empty_curves_say_when_they_fill_in() {
+        let note = |points, games| empty_curve_note(points, games);
+        assert_eq!(
+            note([0, 0], 0).as_deref(),
+            Some("fills in after the first block of 20 games (0 of 20 played)")
+        );
+        assert!(note([1, 1], 20).unwrap().contains("20 of 20 played"));
+        // Game 21 opens the second block: a line.
+        assert_eq!(note([2, 2], 21), None);
+        assert_eq!(note([0, 2], 21), None);
+        assert_eq!(
+            note([1, 0], 45).as_deref(),
+            Some("no line yet: fewer than two blocks with data")
+        );
+    }
 }
