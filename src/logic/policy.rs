@@ -145,6 +145,12 @@ impl TeamPolicy {
         }
         let file: PolicyFile =
             serde_json::from_value(probe).map_err(|e| PolicyError::Malformed(e.to_string()))?;
+        // A team of no robots would have no table to load into (`to_json` never writes one).
+        if file.kind == TeamKind::Aspl && file.team_size == 0 {
+            return Err(PolicyError::Malformed(
+                "team_size is 0: an ASPL policy is for a team of at least 1 robot".into(),
+            ));
+        }
         let mismatch = |what: &str, file: String, config: String| PolicyError::Mismatch {
             what: what.to_string(),
             file,
@@ -190,7 +196,7 @@ impl TeamPolicy {
             .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
         let expected = (
             policy.rows_per_state(),
-            policy.tables[0].width(),
+            policy.tables.first().map_or(0, QTable::width),
             policy.tables.len(),
         );
         if file.states != policy.states {
