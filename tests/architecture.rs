@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 /// What `src/` outside `sim/` may name in `sim`: the handle, its views, and plain data.
 const FRONT_END_API: &[&str] = &[
     "Session",
+    "Between",
     "Learning",
     "BetaSchedule",
     "Clock",
@@ -100,13 +101,16 @@ fn only_sim_touches_the_simulation() {
                 wrong.push(format!("{}: sim::{n}", f.display()));
             }
         }
-        // The world itself is the sim's: a front-end that reaches for it bypasses Session.
+        // The sim's app and its resources are the sim's: a front-end that reaches for them
+        // bypasses Session (the app's own Bevy resources are its business).
         for needle in [
             "headless_app",
-            "resource_mut::<",
+            "MatchConfig",
+            "MatchState",
             "Policies",
             "LearnControl",
             "SimControl",
+            "HumanCommand",
         ] {
             if code.contains(needle) {
                 wrong.push(format!("{}: {needle}", f.display()));

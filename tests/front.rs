@@ -220,8 +220,10 @@ fn speeds_pause_and_single_steps() {
         240
     );
     f.apply(UiAction::SetSpeed(Speed::Max));
+    // As many as fit, ending on a decision cycle's boundary (the 15 steps above left one
+    // half done).
     let n = f.advance(Duration::ZERO, Duration::from_millis(20));
-    assert!(n > 0 && n.is_multiple_of(6), "{n}");
+    assert!(n > 0 && f.steps_total().is_multiple_of(6), "{n}");
 }
 
 #[test]
