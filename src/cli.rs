@@ -9,7 +9,8 @@ use clap::{Args, Parser, Subcommand};
 
 use aspl_soccer::bench::bench;
 use aspl_soccer::experiment;
-use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, SimConfig, TeamKind};
+use aspl_soccer::front::Speed;
+use aspl_soccer::logic::config::{DEFAULT_CONFIG_RON, MAX_TEAM_SIZE, SimConfig, TeamKind};
 use aspl_soccer::logic::team::PerTeam;
 use aspl_soccer::run::{Resume, RunError, RunOptions, run};
 
@@ -27,11 +28,11 @@ struct Cli {
 #[derive(Args)]
 struct AppArgs {
     /// Start with this many robots per team (1 to 11) instead of 5.
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=11))]
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=MAX_TEAM_SIZE as i64))]
     team_size: Option<u8>,
     /// Start at this speed: 1x, 4x, 16x or max.
-    #[arg(long, value_parser = ["1x", "4x", "16x", "max"])]
-    speed: Option<String>,
+    #[arg(long)]
+    speed: Option<Speed>,
     /// Turn every overlay on.
     #[arg(long)]
     all_overlays: bool,
@@ -61,7 +62,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 
 #[cfg(feature = "gui")]
 fn run_app(a: AppArgs) -> Result<()> {
-    use aspl_soccer::front::Speed;
     // Without a display winit panics deep inside the window's construction; say why first.
     #[cfg(target_os = "linux")]
     if let Some(problem) = aspl_soccer::app::display_problem(
@@ -70,12 +70,7 @@ fn run_app(a: AppArgs) -> Result<()> {
     ) {
         anyhow::bail!(problem);
     }
-    let speed = a.speed.as_deref().map(|s| match s {
-        "4x" => Speed::X4,
-        "16x" => Speed::X16,
-        "max" => Speed::Max,
-        _ => Speed::X1,
-    });
+    let speed = a.speed;
     let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
         team_size: a.team_size.map(usize::from),
         speed,
@@ -135,7 +130,7 @@ enum Command {
 #[derive(Args)]
 struct MatchArgs {
     /// Robots per team (both teams), 1 to 11. Default: the config's (5).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=11))]
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=MAX_TEAM_SIZE as i64))]
     team_size: Option<u8>,
     /// Blue's kind: aspl, q, scripted or random. Default: the config's (aspl).
     #[arg(long)]
@@ -281,8 +276,8 @@ fn real_main() -> Result<()> {
             println!("team size | sim cycles/s | rapier-only cycles/s | floor / sim");
             for n in sizes {
                 anyhow::ensure!(
-                    (1..=11).contains(&n),
-                    "--sizes: team size {n} is not in 1..=11"
+                    (1..=MAX_TEAM_SIZE).contains(&n),
+                    "--sizes: team size {n} is not in 1..={MAX_TEAM_SIZE}"
                 );
                 let row = bench(n, games.max(1), cycles.max(1), repeats);
                 println!(

@@ -91,6 +91,18 @@ impl Speed {
     }
 }
 
+impl std::str::FromStr for Speed {
+    type Err = String;
+
+    /// A speed by its label (`1x`, `4x`, `16x`, `max`): the command line's and the URL's.
+    fn from_str(s: &str) -> Result<Speed, String> {
+        Speed::ALL
+            .into_iter()
+            .find(|v| v.label() == s)
+            .ok_or_else(|| format!("`{s}` is not a speed: use 1x, 4x, 16x or max"))
+    }
+}
+
 /// A request from the panel, the keyboard or the mouse.
 #[derive(Clone, Debug, PartialEq)]
 pub enum UiAction {

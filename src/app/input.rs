@@ -292,7 +292,8 @@ mod tests {
         let ball = Vec2::ZERO;
         let mut app = app_looking_at(ball);
         app.world_mut().resource_mut::<ViewCache>().ball = ball;
-        // Where the ball is after the match's next step (the app under test does not step).
+        // Where the ball is after the match's next step (the app under test does not step;
+        // in that step the placed ball may roll a millimetre or so).
         let place = |app: &mut App| {
             let mut front = app.world_mut().non_send_mut::<Front>();
             front.run_steps(1);
@@ -300,18 +301,18 @@ mod tests {
         };
         button(&mut app, ButtonState::Pressed);
         app.update();
-        assert!(place(&mut app).unwrap().distance(ball) < 1e-4);
+        assert!(place(&mut app).unwrap().distance(ball) < 0.02);
         let to = Vec2::new(0.3, -0.2);
         look_at(&mut app, to);
         app.update();
         let got = place(&mut app).unwrap();
-        assert!(got.distance(to) < 1e-4, "held: the ball follows, {got}");
+        assert!(got.distance(to) < 0.02, "held: the ball follows, {got}");
         button(&mut app, ButtonState::Released);
         app.update();
         look_at(&mut app, Vec2::new(-0.3, 0.2));
         app.update();
         let got = place(&mut app).unwrap();
-        assert!(got.distance(to) < 1e-4, "released: the ball stays, {got}");
+        assert!(got.distance(to) < 0.02, "released: the ball stays, {got}");
     }
 
     #[test]

@@ -16,6 +16,7 @@ use bevy::window::WindowResolution;
 use bevy_egui::EguiPlugin;
 
 use crate::front::{Front, RobotView, Speed, UiAction};
+use crate::logic::config::MAX_TEAM_SIZE;
 use crate::logic::pitch::{Pitch, RobotId};
 
 mod input;
@@ -59,15 +60,14 @@ impl AppOptions {
             let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
             match key {
                 "team-size" => match value.parse::<usize>() {
-                    Ok(n) if (1..=11).contains(&n) => options.team_size = Some(n),
-                    _ => problems.push(format!("team-size={value}: not a team size from 1 to 11")),
+                    Ok(n) if (1..=MAX_TEAM_SIZE).contains(&n) => options.team_size = Some(n),
+                    _ => problems.push(format!(
+                        "team-size={value}: not a team size from 1 to {MAX_TEAM_SIZE}"
+                    )),
                 },
-                "speed" => match value {
-                    "1x" => options.speed = Some(Speed::X1),
-                    "4x" => options.speed = Some(Speed::X4),
-                    "16x" => options.speed = Some(Speed::X16),
-                    "max" => options.speed = Some(Speed::Max),
-                    _ => problems.push(format!("speed={value}: use 1x, 4x, 16x or max")),
+                "speed" => match value.parse::<Speed>() {
+                    Ok(s) => options.speed = Some(s),
+                    Err(e) => problems.push(format!("speed={value}: {e}")),
                 },
                 "overlays" if value == "all" => options.all_overlays = true,
                 _ => problems.push(format!(

@@ -171,7 +171,9 @@ fn draw_panel(
 
 fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut HelpOpen) {
     let s = front.clock();
-    let c = front.config().clone();
+    // The three fields the header shows, not a copy of the whole config every frame.
+    let c = front.config();
+    let (blue, yellow, cycles) = (c.blue.kind, c.yellow.kind, c.cycles_per_game);
     ui.horizontal(|ui| {
         ui.heading("aspl-soccer");
         if ui.small_button("F1 help").clicked() {
@@ -181,19 +183,19 @@ fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut H
     ui.horizontal(|ui| {
         ui.colored_label(
             to_egui(team_color(Team::Blue)),
-            format!("Blue ({}) {}", c.blue.kind, s.score[Team::Blue]),
+            format!("Blue ({blue}) {}", s.score[Team::Blue]),
         );
         ui.label(":");
         ui.colored_label(
             to_egui(team_color(Team::Yellow)),
-            format!("{} ({}) Yellow", s.score[Team::Yellow], c.yellow.kind),
+            format!("{} ({yellow}) Yellow", s.score[Team::Yellow]),
         );
     });
     ui.label(format!(
         "game {} · cycle {}/{} · {:.0} cycles/s · {} steps last frame",
         s.game + 1,
         s.cycle,
-        c.cycles_per_game,
+        cycles,
         stats.cycles_per_second,
         stats.last_steps
     ));

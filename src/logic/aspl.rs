@@ -103,9 +103,9 @@ impl Level {
         self as usize
     }
 
-    /// The level with a zero-based index.
+    /// The level with a zero-based index, 0 to 7 (a larger one is a bug, and panics).
     pub fn from_index(i: usize) -> Level {
-        Level::ALL[i % LEVELS]
+        Level::ALL[i]
     }
 
     /// The paper's level number, 1 to 8.
