@@ -61,9 +61,79 @@ fn same_results(a: &Path, b: &Path) {
     );
 }
 
+/// An experiment continues an unfinished run from its checkpoint, not from scratch.
+fn an_experiment_resumes_inside_a_run(dir: &Path) {
+    use aspl_soccer::experiment::{ExperimentOptions, Manifest, experiment};
+    use aspl_soccer::logic::config::SimConfig;
+    let config = SimConfig {
+        cycles_per_game: 120,
+        ..SimConfig::default()
+    };
+    let m = Manifest::new(
+        &config,
+        &[1],
+        1,
+        6,
+        1,
+        [TeamKind::Aspl, TeamKind::Q],
+        EvalOptions::off(),
+        Vec::new(),
+    )
+    .unwrap();
+    let out = dir.join("experiment");
+    let opts = ExperimentOptions {
+        manifest: m.clone(),
+        out: out.clone(),
+        jobs: 1,
+        shard: None,
+        progress: false,
+    };
+    experiment(&opts).unwrap();
+    let r = m.runs()[0];
+    let run = m.run_options(&out, r);
+    let curve = std::fs::read_to_string(run.out.join("curve.csv")).unwrap();
+    // The run again, interrupted after 4 games.
+    std::fs::remove_dir_all(&run.out).unwrap();
+    let mut games = 0;
+    let e = run_with_progress(&run, ProgressBar::hidden(), &mut || {
+        games += 1;
+        if games == 4 {
+            interrupt();
+        }
+    })
+    .unwrap_err();
+    clear_interrupt();
+    assert!(matches!(e, RunError::Interrupted { done: 4, .. }), "{e}");
+    // Mark the checkpoint: a run redone from scratch would not carry the mark.
+    let k = run.out.join(CHECKPOINT_FILE);
+    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(&k).unwrap()).unwrap();
+    v["curve"][0]["blue_goals"] = serde_json::json!(999);
+    std::fs::write(&k, serde_json::to_vec(&v).unwrap()).unwrap();
+    let o = experiment(&opts).unwrap();
+    assert_eq!(o.redone, 1);
+    let resumed = std::fs::read_to_string(run.out.join("curve.csv")).unwrap();
+    let first = |c: &str| {
+        c.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .nth(2)
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(first(&resumed), "999", "resumed from the checkpoint");
+    // Everything after the checkpoint is the uninterrupted run's.
+    assert_eq!(
+        resumed.lines().skip(2).collect::<Vec<_>>(),
+        curve.lines().skip(2).collect::<Vec<_>>()
+    );
+    assert!(!k.exists());
+}
+
 #[test]
 fn interrupted_runs_resume_to_the_same_bits() {
     let dir = tempfile::tempdir().unwrap();
+    an_experiment_resumes_inside_a_run(dir.path());
     let whole = dir.path().join("whole");
     run_with_progress(&options(&whole), ProgressBar::hidden(), &mut || {}).unwrap();
 
