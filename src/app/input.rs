@@ -13,27 +13,158 @@ use crate::logic::pitch::RobotId;
 #[derive(Resource, Clone, Copy, Debug, Default)]
 pub struct HelpOpen(pub bool);
 
-/// The key bindings, as the help overlay and the README list them.
-pub const KEYS: &[(&str, &str)] = &[
-    (
+/// What a key press (not a held key) does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tap {
+    /// Held keys and the mouse: handled where they are read ([`keys`], [`mouse`]).
+    Held,
+    /// Open or close this help.
+    Help,
+    /// Select the next robot.
+    SelectNext,
+    /// Pause or run.
+    Pause,
+    /// One decision cycle.
+    Step,
+    /// A new game.
+    NewGame,
+    /// The speed of the key's position in its list (1x, 4x, 16x, max).
+    Speed,
+    /// Toggle an overlay.
+    Overlay(Overlay),
+}
+
+/// The overlays a key toggles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Overlay {
+    /// Level rings.
+    Levels,
+    /// The selected robot's potential field.
+    Field,
+    /// View ranges.
+    ViewRange,
+    /// The ball's trail.
+    Trail,
+    /// Kick and pass arrows.
+    Kicks,
+    /// Collision flashes.
+    Collisions,
+}
+
+/// One row of the bindings: the keys, their label and help text, and what a press does.
+pub struct Binding {
+    /// The keys (none for the mouse rows).
+    pub keys: &'static [KeyCode],
+    /// How the help overlay and the README name them.
+    pub label: &'static str,
+    /// What they do.
+    pub help: &'static str,
+    /// What a press does.
+    pub tap: Tap,
+}
+
+const fn bind(
+    keys: &'static [KeyCode],
+    label: &'static str,
+    help: &'static str,
+    tap: Tap,
+) -> Binding {
+    Binding {
+        keys,
+        label,
+        help,
+        tap,
+    }
+}
+
+/// The key bindings: what [`keys`] acts on and what the help overlay (and the README) lists,
+/// from one table.
+pub const KEYS: &[Binding] = &[
+    bind(
+        &[
+            KeyCode::ArrowUp,
+            KeyCode::ArrowDown,
+            KeyCode::ArrowLeft,
+            KeyCode::ArrowRight,
+            KeyCode::KeyW,
+            KeyCode::KeyA,
+            KeyCode::KeyS,
+            KeyCode::KeyD,
+        ],
         "Arrows / WASD",
         "drive the selected robot (team kind `human`)",
+        Tap::Held,
     ),
-    ("Space", "kick (human team)"),
-    ("Tab", "select the next robot of the selected robot's team"),
-    ("Click", "select a robot (inspector, field overlay)"),
-    ("Drag the ball", "move it (any team kind)"),
-    ("P", "pause / run"),
-    (".", "one decision cycle (while paused)"),
-    ("N", "new game"),
-    ("1 2 3 4", "speed 1x, 4x, 16x, max"),
-    ("L", "level rings"),
-    ("F", "potential field of the selected robot"),
-    ("V", "view ranges"),
-    ("T", "ball trail"),
-    ("K", "kick and pass arrows"),
-    ("C", "collision flashes"),
-    ("F1", "this help"),
+    bind(&[KeyCode::Space], "Space", "kick (human team)", Tap::Held),
+    bind(
+        &[KeyCode::Tab],
+        "Tab",
+        "select the next robot of the selected robot's team",
+        Tap::SelectNext,
+    ),
+    bind(
+        &[],
+        "Click",
+        "select a robot (inspector, field overlay)",
+        Tap::Held,
+    ),
+    bind(&[], "Drag the ball", "move it (any team kind)", Tap::Held),
+    bind(&[KeyCode::KeyP], "P", "pause / run", Tap::Pause),
+    bind(
+        &[KeyCode::Period],
+        ".",
+        "one decision cycle (while paused)",
+        Tap::Step,
+    ),
+    bind(&[KeyCode::KeyN], "N", "new game", Tap::NewGame),
+    bind(
+        &[
+            KeyCode::Digit1,
+            KeyCode::Digit2,
+            KeyCode::Digit3,
+            KeyCode::Digit4,
+        ],
+        "1 2 3 4",
+        "speed 1x, 4x, 16x, max",
+        Tap::Speed,
+    ),
+    bind(
+        &[KeyCode::KeyL],
+        "L",
+        "level rings",
+        Tap::Overlay(Overlay::Levels),
+    ),
+    bind(
+        &[KeyCode::KeyF],
+        "F",
+        "potential field of the selected robot",
+        Tap::Overlay(Overlay::Field),
+    ),
+    bind(
+        &[KeyCode::KeyV],
+        "V",
+        "view ranges",
+        Tap::Overlay(Overlay::ViewRange),
+    ),
+    bind(
+        &[KeyCode::KeyT],
+        "T",
+        "ball trail",
+        Tap::Overlay(Overlay::Trail),
+    ),
+    bind(
+        &[KeyCode::KeyK],
+        "K",
+        "kick and pass arrows",
+        Tap::Overlay(Overlay::Kicks),
+    ),
+    bind(
+        &[KeyCode::KeyC],
+        "C",
+        "collision flashes",
+        Tap::Overlay(Overlay::Collisions),
+    ),
+    bind(&[KeyCode::F1], "F1", "this help", Tap::Help),
 ];
 
 pub(super) fn plugin(app: &mut App) {
@@ -48,7 +179,11 @@ fn keys(
     mut overlays: ResMut<Overlays>,
     mut help: ResMut<HelpOpen>,
 ) {
-    if input.just_pressed(KeyCode::F1) {
+    let help_keys = KEYS.iter().filter(|b| b.tap == Tap::Help);
+    if help_keys
+        .flat_map(|b| b.keys)
+        .any(|&k| input.just_pressed(k))
+    {
         help.0 = !help.0;
     }
     // Typing into a text field must not drive robots.
@@ -72,44 +207,39 @@ fn keys(
         drive: drive.normalize_or_zero(),
         kick: input.pressed(KeyCode::Space),
     });
-    if input.just_pressed(KeyCode::Tab) {
-        front.apply(UiAction::SelectNext);
-    }
-    if input.just_pressed(KeyCode::KeyP) {
-        let paused = !front.paused;
-        front.apply(UiAction::SetPaused(paused));
-    }
-    if input.just_pressed(KeyCode::Period) {
-        front.apply(UiAction::StepCycle);
-    }
-    if input.just_pressed(KeyCode::KeyN) {
-        front.apply(UiAction::NewGame);
-    }
-    for (key, speed) in [
-        KeyCode::Digit1,
-        KeyCode::Digit2,
-        KeyCode::Digit3,
-        KeyCode::Digit4,
-    ]
-    .into_iter()
-    .zip(crate::front::Speed::ALL)
-    {
-        if input.just_pressed(key) {
-            front.apply(UiAction::SetSpeed(speed));
-        }
-    }
-    let o = &mut *overlays;
-    let toggles: [(KeyCode, &mut bool); 6] = [
-        (KeyCode::KeyL, &mut o.levels),
-        (KeyCode::KeyF, &mut o.field),
-        (KeyCode::KeyV, &mut o.view_range),
-        (KeyCode::KeyT, &mut o.trail),
-        (KeyCode::KeyK, &mut o.kicks),
-        (KeyCode::KeyC, &mut o.collisions),
-    ];
-    for (key, flag) in toggles {
-        if input.just_pressed(key) {
-            *flag = !*flag;
+    for binding in KEYS {
+        for (i, &key) in binding.keys.iter().enumerate() {
+            if !input.just_pressed(key) {
+                continue;
+            }
+            let o = &mut *overlays;
+            match binding.tap {
+                // F1 is read above, before a text field may take the keys.
+                Tap::Held | Tap::Help => {}
+                Tap::SelectNext => front.apply(UiAction::SelectNext),
+                Tap::Pause => {
+                    let paused = !front.paused;
+                    front.apply(UiAction::SetPaused(paused));
+                }
+                Tap::Step => front.apply(UiAction::StepCycle),
+                Tap::NewGame => front.apply(UiAction::NewGame),
+                Tap::Speed => {
+                    if let Some(&speed) = crate::front::Speed::ALL.get(i) {
+                        front.apply(UiAction::SetSpeed(speed));
+                    }
+                }
+                Tap::Overlay(which) => {
+                    let flag = match which {
+                        Overlay::Levels => &mut o.levels,
+                        Overlay::Field => &mut o.field,
+                        Overlay::ViewRange => &mut o.view_range,
+                        Overlay::Trail => &mut o.trail,
+                        Overlay::Kicks => &mut o.kicks,
+                        Overlay::Collisions => &mut o.collisions,
+                    };
+                    *flag = !*flag;
+                }
+            }
         }
     }
 }
@@ -199,6 +329,27 @@ fn mouse(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn no_key_is_bound_twice_and_every_press_has_a_key() {
+        let mut seen = Vec::new();
+        for b in super::KEYS {
+            for k in b.keys {
+                assert!(!seen.contains(k), "{k:?} is bound twice");
+                seen.push(*k);
+            }
+            assert!(
+                b.tap == super::Tap::Held || !b.keys.is_empty(),
+                "{}",
+                b.label
+            );
+        }
+        let speed = super::KEYS
+            .iter()
+            .find(|b| b.tap == super::Tap::Speed)
+            .unwrap();
+        assert_eq!(speed.keys.len(), crate::front::Speed::ALL.len());
+    }
+
     use bevy::camera::{CameraProjection, OrthographicProjection, RenderTargetInfo};
     use bevy::input::ButtonState;
     use bevy::input::mouse::MouseButtonInput;
@@ -246,6 +397,48 @@ mod tests {
 
     #[derive(Resource)]
     struct TestWindow(Entity);
+
+    /// Presses `key` for one frame of an app running the `keys` system.
+    fn press(app: &mut App, key: KeyCode) {
+        use bevy::input::keyboard::{Key, KeyboardInput};
+        let window = app.world().resource::<TestWindow>().0;
+        for state in [ButtonState::Pressed, ButtonState::Released] {
+            app.world_mut().write_message(KeyboardInput {
+                key_code: key,
+                logical_key: Key::Unidentified(bevy::input::keyboard::NativeKey::Unidentified),
+                state,
+                text: None,
+                repeat: false,
+                window,
+            });
+            app.update();
+        }
+    }
+
+    #[test]
+    fn the_bound_keys_do_what_the_help_says() {
+        let mut app = app_looking_at(Vec2::ZERO);
+        app.init_resource::<Overlays>();
+        app.init_resource::<HelpOpen>();
+        app.add_systems(Update, keys);
+        let front = |app: &App| {
+            let f = app.world().non_send::<Front>();
+            (f.paused, f.speed)
+        };
+        press(&mut app, KeyCode::KeyP);
+        assert!(front(&app).0, "P pauses");
+        press(&mut app, KeyCode::Digit3);
+        assert_eq!(front(&app).1, crate::front::Speed::X16, "3 is 16x");
+        let levels = app.world().resource::<Overlays>().levels;
+        press(&mut app, KeyCode::KeyL);
+        assert_ne!(
+            app.world().resource::<Overlays>().levels,
+            levels,
+            "L toggles the rings"
+        );
+        press(&mut app, KeyCode::F1);
+        assert!(app.world().resource::<HelpOpen>().0, "F1 opens the help");
+    }
 
     fn button(app: &mut App, state: ButtonState) {
         let window = app.world().resource::<TestWindow>().0;

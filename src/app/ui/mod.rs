@@ -273,9 +273,9 @@ fn help(mut contexts: EguiContexts, mut open: ResMut<HelpOpen>) -> Result {
         .anchor(egui::Align2::LEFT_TOP, egui::vec2(12.0, 12.0))
         .show(ctx, |ui| {
             egui::Grid::new("keys").striped(true).show(ui, |ui| {
-                for (key, what) in KEYS {
-                    ui.strong(*key);
-                    ui.label(*what);
+                for b in KEYS {
+                    ui.strong(b.label);
+                    ui.label(b.help);
                     ui.end_row();
                 }
             });
