@@ -225,7 +225,7 @@ fn draw_lines(cache: Res<ViewCache>, mut gizmos: Gizmos) {
     gizmos.linestrip_2d(outline, LINE_WHITE);
     gizmos.line_2d(Vec2::new(0.0, -hw), Vec2::new(0.0, hw), LINE_WHITE);
     gizmos.circle_2d(Vec2::ZERO, p.width_m * 0.125, LINE_WHITE);
-    // Goal areas: as deep as a sixth of the length, 1.5 goal widths wide.
+    // Goal areas: as deep as a fourteenth of the length, 1.5 goal widths wide.
     let (depth, half) = (p.length_m / 14.0, p.goal_width_m * 0.75);
     for s in [-1.0f32, 1.0] {
         gizmos.linestrip_2d(
