@@ -287,7 +287,7 @@ fn play(
     let start = Instant::now();
     let mut games = Vec::with_capacity(opts.games as usize);
     let mut curve = Vec::new();
-    let mut totals = [TeamStats::default(), TeamStats::default()];
+    let mut totals = PerTeam::<TeamStats>::default();
     let mut collisions_all = 0;
     let mut cycles = 0u64;
     let (mut first, mut wall_before, mut eval_seconds) = (0, 0.0, 0.0);
@@ -297,7 +297,7 @@ fn play(
             .continue_from(&k.between)
             .map_err(|e| RunError::Invalid(format!("{CHECKPOINT_FILE}: {e}")))?;
         for r in &k.reports {
-            for (acc, s) in totals.iter_mut().zip(&r.stats.teams) {
+            for (acc, s) in totals.0.iter_mut().zip(r.stats.teams.iter()) {
                 acc.add(s);
             }
             collisions_all += r.stats.collisions_all;
@@ -334,7 +334,7 @@ fn play(
     }
     for g in first..opts.games {
         let report = session.play_game();
-        for (acc, s) in totals.iter_mut().zip(&report.stats.teams) {
+        for (acc, s) in totals.0.iter_mut().zip(report.stats.teams.iter()) {
             acc.add(s);
         }
         collisions_all += report.stats.collisions_all;
@@ -348,8 +348,8 @@ fn play(
         let secs = start.elapsed().as_secs_f64().max(1e-9);
         bar.set_message(format!(
             "goals blue {} : {} yellow  {:.0} cycles/s",
-            totals[0].goals,
-            totals[1].goals,
+            totals[Team::Blue].goals,
+            totals[Team::Yellow].goals,
             cycles as f64 / secs
         ));
         eval_seconds += checkpoint(&session, done, &mut eval_rows)?;
@@ -406,8 +406,8 @@ fn play(
         } else {
             RunMode::Eval
         },
-        blue: team_summary(c, Team::Blue, &totals[0], states[Team::Blue]),
-        yellow: team_summary(c, Team::Yellow, &totals[1], states[Team::Yellow]),
+        blue: team_summary(c, Team::Blue, &totals[Team::Blue], states[Team::Blue]),
+        yellow: team_summary(c, Team::Yellow, &totals[Team::Yellow], states[Team::Yellow]),
         collisions_all,
         games: opts.games,
         cycles,
@@ -460,8 +460,8 @@ pub fn evaluate(
     let mut cycles = 0;
     for _ in 0..e.games {
         let r = session.play_game();
-        own.add(&r.stats.teams[team.index()]);
-        against += r.stats.teams[team.opponent().index()].goals;
+        own.add(&r.stats.teams[team]);
+        against += r.stats.teams[team.opponent()].goals;
         cycles += u64::from(r.cycles);
     }
     Ok(EvalRow {

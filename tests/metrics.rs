@@ -81,7 +81,7 @@ impl Scene {
     }
 
     fn team(&self, team: Team) -> TeamStats {
-        self.app.world().resource::<GameStats>().teams[team.index()].clone()
+        self.app.world().resource::<GameStats>().teams[team].clone()
     }
 }
 

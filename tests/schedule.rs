@@ -66,7 +66,10 @@ fn a_ball_pushed_into_the_goal_scores_once_and_resets_to_kick_off() {
     assert_eq!(trial_ends[0].reward(Team::Blue), 1.0);
     assert_eq!(trial_ends[0].reward(Team::Yellow), -1.0);
     assert_eq!(app.world().resource::<MatchState>().score, [1, 0]);
-    assert_eq!(app.world().resource::<GameStats>().teams[0].goals, 1);
+    assert_eq!(
+        app.world().resource::<GameStats>().teams[Team::Blue].goals,
+        1
+    );
     // The backup used R = +1 for the scorers and -1 for the others.
     let policies = app.world().resource::<Policies>();
     let blue = &policies.0[Team::Blue].as_ref().unwrap().tables[0];

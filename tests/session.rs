@@ -93,13 +93,19 @@ fn every_step_is_shown_with_its_events() {
     assert_eq!((done, seen), (steps - 1, steps - 1));
     assert_eq!(s.steps(), u64::from(steps - 1));
     let stats = s.game_stats().clone();
-    assert_eq!(kicks, stats.teams[0].kicks + stats.teams[1].kicks);
+    assert_eq!(
+        kicks,
+        stats.teams[Team::Blue].kicks + stats.teams[Team::Yellow].kicks
+    );
     assert!(kicks > 0, "a game of 30 s has kicks");
     assert_eq!(trials, s.clock().trials, "every trial end was shown");
     // The last step ends the game.
     s.run_steps(1);
     assert_eq!(s.log().len(), 1);
-    assert_eq!(s.log()[0].stats.teams[0].kicks, stats.teams[0].kicks);
+    assert_eq!(
+        s.log()[0].stats.teams[Team::Blue].kicks,
+        stats.teams[Team::Blue].kicks
+    );
 }
 
 #[test]

@@ -135,7 +135,7 @@ fn choose_actions(
             chosen.kicked = false;
             chosen.receiver = field.context.free_teammate.map(|(n, _)| n);
             level.0 = chosen.level;
-            stats.teams[team.index()].levels[chosen.level.index()] += 1;
+            stats.teams[team].levels[chosen.level.index()] += 1;
             continue;
         }
         let policy = policies.0[team].as_ref();
@@ -197,6 +197,6 @@ fn choose_actions(
             kicked: false,
             held: 0,
         };
-        stats.teams[team.index()].levels[lvl.index()] += 1;
+        stats.teams[team].levels[lvl.index()] += 1;
     }
 }

@@ -78,8 +78,7 @@ fn log_finished_game(
     let states_visited = policies
         .0
         .each_ref()
-        .map(|p| p.as_ref().map_or(0, |p| p.states_visited()))
-        .0;
+        .map(|p| p.as_ref().map_or(0, |p| p.states_visited()));
     log.0.push(GameReport {
         game: state.game,
         cycles: state.cycle,

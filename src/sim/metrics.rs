@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::logic::aspl::LEVELS;
 use crate::logic::config::{SimConfig, TeamKind};
 use crate::logic::pitch::Team;
+use crate::logic::team::PerTeam;
 
 /// What a run did: learn, or play frozen policies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -63,7 +64,7 @@ impl TeamStats {
 #[derive(Resource, Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct GameStats {
     /// Per team, indexed by [`Team::index`].
-    pub teams: [TeamStats; 2],
+    pub teams: PerTeam<TeamStats>,
     /// Robot-robot contact episodes, both teams and across teams.
     pub collisions_all: u32,
 }
@@ -78,7 +79,7 @@ pub struct GameReport {
     /// The game's counters.
     pub stats: GameStats,
     /// States visited by each team's tables at the end of the game (0 if it has none).
-    pub states_visited: [usize; 2],
+    pub states_visited: PerTeam<usize>,
 }
 
 /// Frozen checkpoint evaluation (SPEC section 7): at game 0 and every `every` games of a
@@ -343,16 +344,18 @@ fn rate(num: u32, den: u32) -> Option<f64> {
 
 /// The row of `curve.csv` for one block of games (`games`: played up to its end).
 pub fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
-    let mut t = [TeamStats::default(), TeamStats::default()];
+    let mut t = PerTeam::<TeamStats>::default();
     let mut all = 0;
     for r in reports {
-        for (acc, s) in t.iter_mut().zip(&r.stats.teams) {
+        for (acc, s) in t.0.iter_mut().zip(r.stats.teams.iter()) {
             acc.add(s);
         }
         all += r.stats.collisions_all;
     }
-    let last = reports.last().map_or([0, 0], |r| r.states_visited);
-    let [b, y] = &t;
+    let last = reports
+        .last()
+        .map_or(PerTeam::default(), |r| r.states_visited);
+    let [b, y] = &t.0;
     CurveRow {
         block,
         games,
@@ -369,8 +372,8 @@ pub fn curve_row(block: u32, games: u32, reports: &[GameReport]) -> CurveRow {
         blue_passes: b.passes,
         yellow_passes: y.passes,
         collisions_all: all,
-        blue_states_visited: last[0],
-        yellow_states_visited: last[1],
+        blue_states_visited: last[Team::Blue],
+        yellow_states_visited: last[Team::Yellow],
         blue_shots_scored: Some(b.shots_scored),
         yellow_shots_scored: Some(y.shots_scored),
         blue_passes_completed: Some(b.passes_completed),
@@ -395,10 +398,10 @@ mod tests {
             game: 0,
             cycles: 10,
             stats: GameStats {
-                teams: [t, TeamStats::default()],
+                teams: PerTeam::new(t, TeamStats::default()),
                 collisions_all: 0,
             },
-            states_visited: [0, 0],
+            states_visited: PerTeam::default(),
         }
     }
 

@@ -35,7 +35,7 @@ pub(super) fn plugin(app: &mut App) {
 /// Adds the outcome of a resolved attempt to its team's counters.
 fn count(stats: &mut GameStats, outcome: Option<Outcome>) {
     let Some(o) = outcome else { return };
-    let t = &mut stats.teams[o.team.index()];
+    let t = &mut stats.teams[o.team];
     if o.pass {
         t.passes += 1;
         t.passes_completed += u32::from(o.success);
@@ -207,7 +207,7 @@ fn read_contacts(
             config.robot.ball_damping,
             &config.metrics,
         );
-        stats.teams[kick.by.team.index()].kicks += 1;
+        stats.teams[kick.by.team].kicks += 1;
         tracker.cycles_untouched = 0;
         tracker.last_touch = Some(kick.by);
         let outcome = tracker.attempts.kick(kick.by, kick.class, state.step, spc);
@@ -231,7 +231,7 @@ fn read_contacts(
                 {
                     stats.collisions_all += 1;
                     if ra.id.team == rb.id.team {
-                        stats.teams[ra.id.team.index()].collisions_own += 1;
+                        stats.teams[ra.id.team].collisions_own += 1;
                     }
                     events
                         .collisions
@@ -264,7 +264,7 @@ fn call_the_game(
     if let Some(scorer) = pitch.scoring_team(at) {
         state.score[scorer.index()] += 1;
         state.trials += 1;
-        stats.teams[scorer.index()].goals += 1;
+        stats.teams[scorer].goals += 1;
         let outcome = tracker.attempts.goal(scorer);
         count(&mut stats, outcome);
         events.trial_end = Some(TrialEnd {

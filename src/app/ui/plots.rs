@@ -187,9 +187,9 @@ pub(super) fn plots_section(ui: &mut egui::Ui, front: &Front) {
         .allow_scroll(false)
         .show(ui, |plot| {
             for team in Team::BOTH {
-                let mut counts = current.teams[team.index()].levels;
+                let mut counts = current.teams[team].levels;
                 for g in log {
-                    for (c, n) in counts.iter_mut().zip(g.stats.teams[team.index()].levels) {
+                    for (c, n) in counts.iter_mut().zip(g.stats.teams[team].levels) {
                         *c += n;
                     }
                 }
