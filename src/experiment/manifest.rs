@@ -2,6 +2,7 @@
 //! the names of its runs.
 
 use super::*;
+use crate::logic::team::Team;
 
 /// Shard K of N (K from 1): the runs whose position in [`Manifest::runs`] is K − 1 modulo N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,6 +76,11 @@ impl RunSpec {
     /// The side (0 blue, 1 yellow) on which the match-up's algorithm `alg` (0 or 1) plays.
     pub fn side_of(&self, alg: usize) -> usize {
         if self.swapped() { 1 - alg } else { alg }
+    }
+
+    /// The team as which the match-up's algorithm `alg` (0 or 1) plays.
+    pub fn team_of(&self, alg: usize) -> Team {
+        Team::BOTH[self.side_of(alg)]
     }
 
     /// Relative cost of one game: a decision cycle costs about (2 + n) × 13 µs at n a side

@@ -46,7 +46,6 @@ use super::{
 };
 use crate::files::write_atomic;
 use crate::logic::config::TeamKind;
-use crate::logic::pitch::Team;
 use crate::run::{CurveRow, EvalRow};
 
 pub use arms::{ArmRow, ArmVerdict, arms, arms_csv};
@@ -82,23 +81,17 @@ pub struct RunData {
 impl RunData {
     /// The goals of match-up algorithm `alg` per block.
     pub fn goals(&self, alg: usize) -> Vec<f64> {
-        let side = self.spec.side_of(alg);
+        let team = self.spec.team_of(alg);
         self.curve
             .iter()
-            .map(|r| {
-                f64::from(if side == 0 {
-                    r.blue_goals
-                } else {
-                    r.yellow_goals
-                })
-            })
+            .map(|r| f64::from(r.team(team).goals))
             .collect()
     }
 
     /// The `eval.csv` row of match-up algorithm `alg` against `opponent` at the checkpoint
     /// after `games_trained` training games.
     pub fn eval_row(&self, alg: usize, opponent: TeamKind, games_trained: u32) -> Option<&EvalRow> {
-        let team = Team::BOTH[self.spec.side_of(alg)];
+        let team = self.spec.team_of(alg);
         self.eval
             .iter()
             .find(|e| e.team == team && e.opponent == opponent && e.games_trained == games_trained)
@@ -106,7 +99,7 @@ impl RunData {
 
     /// Every checkpoint row of algorithm `alg` against `opponent`.
     pub fn eval_rows(&self, alg: usize, opponent: TeamKind) -> impl Iterator<Item = &EvalRow> {
-        let team = Team::BOTH[self.spec.side_of(alg)];
+        let team = self.spec.team_of(alg);
         self.eval
             .iter()
             .filter(move |e| e.team == team && e.opponent == opponent)
@@ -153,7 +146,7 @@ fn check_eval(
     path: &Path,
 ) -> Result<(), ExperimentError> {
     for alg in eval_algorithms(m) {
-        let team = Team::BOTH[spec.side_of(alg)];
+        let team = spec.team_of(alg);
         let kind = m.matchup[alg];
         for at in m.eval.checkpoints(m.games) {
             for &opp in &m.eval.opponents {

@@ -27,7 +27,6 @@ use super::{
 };
 use crate::experiment::plot::{BarGroup, COLORS};
 use crate::logic::config::TeamKind;
-use crate::logic::team::Team;
 use plotters::style::Color as _;
 
 /// The team size of the paper's Table 2 (its 5 v 5 competition).
@@ -184,11 +183,10 @@ pub fn table2_eval_figures(
 /// [`table2_blocks`] blocks (the fallback without checkpoint evaluation). A training game
 /// lasts the run's mean cycles per game.
 pub fn table2_figures(r: &RunData, alg: usize) -> [Option<f64>; 4] {
-    let side = r.spec.side_of(alg);
     let from = r.curve.len() - table2_blocks(r.curve.len()).min(r.curve.len());
     let (mut shots, mut scored, mut passes, mut completed, mut collisions) =
         (0.0, 0.0, 0.0, 0.0, 0.0);
-    let team = if side == 0 { Team::Blue } else { Team::Yellow };
+    let team = r.spec.team_of(alg);
     for row in &r.curve[from..] {
         let t = row.team(team);
         shots += f64::from(t.shots);

@@ -97,7 +97,7 @@ fn eval_rows(m: &Manifest, s: RunSpec) -> Vec<EvalRow> {
                 ] = counts(s, alg);
                 rows.push(EvalRow {
                     games_trained: at,
-                    team: Team::BOTH[s.side_of(alg)],
+                    team: s.team_of(alg),
                     kind: m.matchup[alg],
                     opponent: opp,
                     games: 2,
