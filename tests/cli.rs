@@ -323,43 +323,34 @@ fn config_prints_a_default_that_checks() {
 fn gzipped_policies_load_as_they_are() {
     // The shipped policies (gzipped, as the README says) start a run of the default config.
     let dir = tempfile::tempdir().unwrap();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let o = cli(&[
-        "eval",
-        "--games",
-        "1",
-        "--cycles",
-        "20",
-        "--quiet",
-        "--out",
-        dir.path().join("shipped").to_str().unwrap(),
-        "--load-blue",
-        root.join("assets/policies/blue.policy.json.gz")
-            .to_str()
-            .unwrap(),
-        "--load-yellow",
-        root.join("assets/policies/yellow.policy.json.gz")
-            .to_str()
-            .unwrap(),
-    ]);
+    let shipped = |team: &str| {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("assets/policies/{team}.policy.json.gz"))
+    };
+    let eval_args = |out: &str, loads: &[(&str, &Path)]| {
+        let mut a: Vec<String> = ["eval", "--games", "1", "--cycles", "20", "--quiet", "--out"]
+            .map(String::from)
+            .to_vec();
+        a.push(dir.path().join(out).display().to_string());
+        for (flag, p) in loads {
+            a.push(flag.to_string());
+            a.push(p.display().to_string());
+        }
+        a
+    };
+    let (blue, yellow) = (shipped("blue"), shipped("yellow"));
+    let args = eval_args(
+        "shipped",
+        &[("--load-blue", &blue), ("--load-yellow", &yellow)],
+    );
+    let o = cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert!(o.status.success(), "{}", stderr(&o));
     // A gzipped file cut short is refused by name, not a panic.
-    let bytes = std::fs::read(root.join("assets/policies/blue.policy.json.gz")).unwrap();
+    let bytes = std::fs::read(&blue).unwrap();
     let cut = dir.path().join("cut.policy.json.gz");
     std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
+    let args = eval_args("cut", &[("--load-blue", &cut)]);
     fails_with(
-        &[
-            "eval",
-            "--games",
-            "1",
-            "--cycles",
-            "20",
-            "--quiet",
-            "--out",
-            dir.path().join("cut").to_str().unwrap(),
-            "--load-blue",
-            cut.to_str().unwrap(),
-        ],
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
         &["cut.policy.json.gz"],
     );
 }
