@@ -17,7 +17,6 @@ use std::time::Duration;
 use bevy::math::Vec2;
 use bevy::platform::time::Instant;
 
-pub use crate::files::text_of as file_text;
 use crate::files::{EVAL_FILE, parse_policy, text_of, write_atomic};
 use crate::logic::attempts::KickClass;
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};

@@ -17,10 +17,9 @@ use serde::{Deserialize, Serialize};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use thiserror::Error;
 
-pub use crate::files::RUN_FILES;
 use crate::files::{
-    CURVE_FILE, EVAL_FILE, FileError, LoadError, SUMMARY_FILE, load_policy, policy_file_name,
-    write_atomic,
+    CURVE_FILE, EVAL_FILE, FileError, LoadError, RUN_FILES, SUMMARY_FILE, load_policy,
+    policy_file_name, write_atomic,
 };
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
 use crate::logic::policy::TeamPolicy;

@@ -50,8 +50,9 @@ fn frozen_before_after(
 #[test]
 fn trained_aspl_beats_its_untrained_self_at_5v5() {
     // ASPL against pure Q, 120 games of 1000 cycles, seeds 21 to 23; then 40 frozen games of
-    // 600 cycles against an untrained ASPL team. Measured: goal difference per game -0.25
-    // before, 0.85, 2.275 and -0.15 after (gains 1.1, 2.5, 0.1; mean 1.23).
+    // 600 cycles against an untrained ASPL team. Measured (every game in a fresh physics
+    // world, issue 11): gains 0.45, 1.15, 0.275, mean 0.625 (before that change: 1.1, 2.5,
+    // 0.1, mean 1.23). The margin over 0.5 is thin.
     let gains: Vec<f64> = std::thread::scope(|s| {
         let runs: Vec<_> = [21, 22, 23]
             .map(|seed| {
@@ -79,6 +80,7 @@ fn trained_aspl_beats_its_untrained_self_at_5v5() {
             .collect()
     });
     let mean = gains.iter().sum::<f64>() / gains.len() as f64;
+    eprintln!("5 v 5 gains per seed {gains:?}, mean {mean:.3}");
     assert!(
         mean >= 0.5,
         "frozen goal difference per game gained {gains:?} (mean {mean:.2}) over the untrained tables"
@@ -89,7 +91,8 @@ fn trained_aspl_beats_its_untrained_self_at_5v5() {
 fn pure_q_learns_to_beat_its_untrained_self() {
     // Untrained pure Q plays uniformly at random. 1 v 1 against random, 300 games of 300
     // cycles (seed 23), then 40 frozen games of 300 cycles against random (seed 99).
-    // Measured: 32 : 36 before, 90 : 35 after.
+    // Measured: 36 : 36 before, 84 : 19 after (32 : 36 and 90 : 35 before issue 11's fresh
+    // physics world).
     let (before, after) = frozen_before_after(
         1,
         TeamKind::Q,
@@ -99,6 +102,10 @@ fn pure_q_learns_to_beat_its_untrained_self() {
         23,
         TeamKind::Random,
         300,
+    );
+    eprintln!(
+        "pure Q 1 v 1: {}:{} untrained, {}:{} trained",
+        before.goals_for, before.goals_against, after.goals_for, after.goals_against
     );
     assert!(
         after.goals_for >= 2 * before.goals_for.max(1)

@@ -12,7 +12,8 @@
 use std::io::Write;
 use std::sync::LazyLock;
 
-use aspl_soccer::front::{EMBEDDED_POLICIES, file_text};
+use aspl_soccer::files::text_of as file_text;
+use aspl_soccer::front::EMBEDDED_POLICIES;
 use aspl_soccer::logic::aspl::{
     ALL_ACTIONS, Condition, LEVELS, Level, PressMeasure, Rule, SUBSPACE,
 };

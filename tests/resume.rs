@@ -189,7 +189,7 @@ fn interrupted_runs_resume_to_the_same_bits() {
         vec![
             "train".to_string(),
             "--team-size=2".into(),
-            "--games=40".into(),
+            "--games=120".into(),
             "--cycles=150".into(),
             "--seed=32".into(),
             "--eval-every=0".into(),
@@ -218,11 +218,8 @@ fn interrupted_runs_resume_to_the_same_bits() {
         .unwrap();
     assert!(killed.success());
     let status = child.wait().unwrap();
-    if status.success() {
-        // It finished before the signal arrived: nothing to resume, and nothing to test.
-        eprintln!("the run finished before SIGINT; the command-line half did not run");
-        return;
-    }
+    // 120 games take seconds; the signal follows the first checkpoint (game 2) by
+    // milliseconds, so a run that finished means the signal was lost.
     assert_eq!(status.code(), Some(130), "interrupted runs exit 130");
     assert!(cut.join(CHECKPOINT_FILE).exists());
     let o = Command::new(bin)

@@ -33,10 +33,10 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::files::{FileError, write_atomic};
+use crate::files::{FileError, RUN_FILES, write_atomic};
 use crate::logic::config::{ConfigError, MAX_TEAM_SIZE, SimConfig, TeamKind};
 use crate::logic::team::PerTeam;
-use crate::run::{EvalOptions, RUN_FILES, RunError, RunMode, RunOptions, run_with_progress};
+use crate::run::{EvalOptions, RunError, RunMode, RunOptions, run_with_progress};
 
 /// The manifest's file name in an experiment folder.
 pub const MANIFEST_FILE: &str = "experiment.json";

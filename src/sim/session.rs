@@ -22,8 +22,8 @@ use bevy_rapier2d::prelude::ExternalForce;
 use super::referee::learner_on;
 use super::{
     AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, KickEvent,
-    LearnControl, Learner, MatchConfig, MatchState, Perception, Policies, PotentialField, Robot,
-    SimControl, StepEvents, TrialEnd, headless_app, pose,
+    LearnControl, Learner, MatchConfig, MatchPitch, MatchState, Perception, Policies,
+    PotentialField, Robot, SimControl, StepEvents, TrialEnd, headless_app, pose,
 };
 use crate::logic::aspl::{Level, SUBSPACE};
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
@@ -310,6 +310,7 @@ impl Session {
         self.steps += u64::from(done);
         done
     }
+
     /// The match between two games: `None` in the middle of a game.
     pub fn between(&mut self) -> Option<Between> {
         let state = self.world().resource::<MatchState>();
@@ -561,8 +562,6 @@ impl Session {
 
     /// Robot `id`'s last decision and the table entries behind it.
     pub fn inspect(&mut self, id: RobotId) -> Option<Inspection> {
-        let config = self.config().clone();
-        let pitch = config.pitch();
         let world = self.world_mut();
         let mut q = world.query::<(
             &Robot,
@@ -575,6 +574,10 @@ impl Session {
             .iter(world)
             .find(|(r, ..)| r.id == id)
             .map(|(_, p, f, c, l)| (p.0.clone(), f.potentials, *c, l.learning))?;
+        // Read from here on: the config by reference (the inspector runs every frame).
+        let world = self.world();
+        let config = &world.resource::<MatchConfig>().0;
+        let pitch = world.resource::<MatchPitch>().0;
         let control = world.resource::<LearnControl>();
         let state = world.resource::<MatchState>();
         let beta = beta_at(
