@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
 
 use aspl_soccer::bench::bench;
@@ -186,9 +186,7 @@ struct MatchArgs {
 }
 
 fn load_config(path: &Path) -> Result<SimConfig> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read config {}", path.display()))?;
-    SimConfig::from_ron(&text).with_context(|| format!("config {}", path.display()))
+    Ok(aspl_soccer::files::load_config(path)?)
 }
 
 fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-use crate::logic::config::SimConfig;
+use crate::logic::config::{ConfigError, SimConfig};
 use crate::logic::policy::{PolicyError, TeamPolicy};
 use crate::logic::team::{PerTeam, Team};
 
@@ -105,6 +105,14 @@ pub enum LoadError {
     /// The file could not be read.
     #[error(transparent)]
     File(#[from] FileError),
+    /// The file is not a valid config.
+    #[error("config {}: {source}", path.display())]
+    Config {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: ConfigError,
+    },
     /// The file does not hold a policy that fits the team.
     #[error("cannot load {}: {source}", path.display())]
     Policy {
@@ -113,6 +121,17 @@ pub enum LoadError {
         /// Why.
         source: PolicyError,
     },
+}
+
+/// Reads a RON config file (gzipped or not): the one config reader of the command line and
+/// the experiment (the app reads the bytes it is given with [`text_of`] and
+/// [`SimConfig::from_ron`]).
+pub fn load_config(path: &Path) -> Result<SimConfig, LoadError> {
+    let text = read_text(path)?;
+    SimConfig::from_ron(&text).map_err(|source| LoadError::Config {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Parses a policy file's text for `team` of `config` (its kind, size, state encoding and

@@ -97,9 +97,11 @@ impl EvalArgs {
 
 /// Reads a config file, naming the file in any error.
 fn read_config(p: &std::path::Path) -> Result<SimConfig, ExperimentError> {
-    let text =
-        std::fs::read_to_string(p).map_err(|e| file_err(p, format!("cannot read config: {e}")))?;
-    SimConfig::from_ron(&text).map_err(|e| file_err(p, e))
+    crate::files::load_config(p).map_err(|e| match e {
+        crate::files::LoadError::Config { source, .. } => file_err(p, source),
+        // The message names the file already.
+        other => ExperimentError::Invalid(other.to_string()),
+    })
 }
 
 /// Parses `NAME=FILE.ron` into a variant.
