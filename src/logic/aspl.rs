@@ -250,7 +250,7 @@ impl Default for RuleConfig {
     /// opponent goal (the method's premise, no overlap of teammates' actions, beyond level
     /// 4); field players' homes follow the ball by half its x. A robot that has the ball
     /// but matched none of the ball rules keeps dribbling rather than walking away from it.
-    /// [`RuleConfig::legacy`] is the project's earlier rule.
+    /// `docs/configs/legacy.ron` holds the project's earlier rule.
     fn default() -> Self {
         use Condition::*;
         let rule = |when: &[Condition], level| Rule {
@@ -280,37 +280,6 @@ impl Default for RuleConfig {
                     &[NoBall, BallInAttackingHalf, BestSupport],
                     Level::DashToGoal,
                 ),
-                rule(&[], Level::Search),
-            ],
-        }
-    }
-}
-
-impl RuleConfig {
-    /// The project's earlier rule (SPEC section 4 as first read): "pressed" is RP_Q summed
-    /// over every visible opponent, no keeper, fixed homes, and every robot that is not
-    /// going for the ball runs at the opponent goal whenever the ball is in the attacking
-    /// half.
-    pub fn legacy() -> Self {
-        use Condition::*;
-        let rule = |when: &[Condition], level| Rule {
-            when: when.to_vec(),
-            level,
-        };
-        RuleConfig {
-            thresholds: Thresholds::default(),
-            press: PressMeasure::Sum,
-            keeper: false,
-            home_follows_ball: 0.0,
-            rules: vec![
-                rule(&[HasBall, NearGoal], Level::KickToGoal),
-                rule(&[HasBall, BallInDefensiveZone, Pressed], Level::KickAway),
-                rule(&[HasBall, NotPressed], Level::Dribble),
-                rule(&[HasBall, Pressed, TeammateLessPressed], Level::Pass),
-                rule(&[HasBall], Level::Dribble),
-                rule(&[NoBall, NearestToBall], Level::DashToBall),
-                rule(&[NoBall, OpponentVeryClose], Level::AvoidOpponent),
-                rule(&[NoBall, BallInAttackingHalf], Level::DashToGoal),
                 rule(&[], Level::Search),
             ],
         }
@@ -428,6 +397,13 @@ mod tests {
     use crate::logic::pitch::PitchSize;
     use bevy::math::Vec2;
 
+    /// The earlier rule, as `docs/configs/legacy.ron` (the file users run) writes it.
+    fn legacy_rule() -> RuleConfig {
+        crate::logic::config::SimConfig::from_ron(include_str!("../../docs/configs/legacy.ron"))
+            .expect("legacy.ron is a valid config")
+            .rule
+    }
+
     /// A Blue robot at `me` on the middle pitch, with the ball, opponents and teammates.
     fn level_at(me: Vec2, ball: Vec2, opponents: &[Vec2], mates: &[Vec2]) -> Level {
         let pitch = Pitch::from_size(PitchSize::Middle, 5);
@@ -450,7 +426,7 @@ mod tests {
         let p = potentials(&view, &w);
         select_level(
             &rule_context(&view, &p, &pitch, &w, PressMeasure::Sum),
-            &RuleConfig::legacy(),
+            &legacy_rule(),
         )
     }
 
