@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-use crate::logic::config::{ConfigError, SimConfig};
+use crate::logic::config::{ConfigError, SimConfig, TeamKind};
 use crate::logic::policy::{PolicyError, TeamPolicy};
 use crate::logic::team::{PerTeam, Team};
 
@@ -139,6 +139,22 @@ pub fn load_config(path: &Path) -> Result<SimConfig, LoadError> {
 pub fn parse_policy(text: &str, config: &SimConfig, team: Team) -> Result<TeamPolicy, PolicyError> {
     let t = config.team(team);
     TeamPolicy::from_json(text, t.kind, t.size, &config.state, &config.learning)
+}
+
+/// The team kind a policy file (gzipped or not) was trained as (`aspl` or `q`).
+pub fn policy_kind(path: &Path) -> Result<TeamKind, LoadError> {
+    let text = read_text(path)?;
+    let policy = |source| LoadError::Policy {
+        path: path.to_path_buf(),
+        source,
+    };
+    let probe: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| policy(PolicyError::NotJson(e.to_string())))?;
+    probe
+        .get("kind")
+        .and_then(|k| serde_json::from_value::<TeamKind>(k.clone()).ok())
+        .filter(|k| k.learns())
+        .ok_or_else(|| policy(PolicyError::Malformed("no team kind (aspl or q)".into())))
 }
 
 /// Loads a policy file (gzipped or not) for `team` of `config`: the one loader of the

@@ -9,6 +9,8 @@
 //! - [`sim`]: the Bevy ECS simulation ([`sim::SimPlugin`]) on rapier, and the headless app.
 //! - [`sim::Session`]: the one handle on a running match, which every front-end below uses;
 //!   [`sim::metrics`]: what a match counts and a run reports.
+//! - [`env`]: the environments of the Python API (external robots stepped a decision cycle
+//!   at a time, batched on threads); [`raster`]: a CPU picture of a match (no GPU).
 //! - [`files`]: atomic writes, gzipped or plain text, the one policy loader.
 //! - `run` (not in the browser build): the trainer and evaluator that the command line
 //!   drives.
@@ -21,11 +23,13 @@
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
+pub mod env;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiment;
 pub mod files;
 pub mod front;
 pub mod logic;
+pub mod raster;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 pub mod sim;

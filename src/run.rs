@@ -206,6 +206,12 @@ fn prepare(opts: &RunOptions) -> Result<PerTeam<Option<TeamPolicy>>, RunError> {
                 team.name()
             )));
         }
+        if t.kind == TeamKind::External || t.external > 0 {
+            return Err(RunError::Invalid(format!(
+                "{} has external robots, whose actions come from the Python API; headless runs take aspl, q, scripted or random",
+                team.name()
+            )));
+        }
         let Some(path) = &opts.load[team] else {
             continue;
         };

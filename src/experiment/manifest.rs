@@ -261,8 +261,10 @@ impl Manifest {
             ));
         }
         for k in self.matchup {
-            if k == TeamKind::Human {
-                return bad("`human` needs the desktop app; an experiment takes aspl, q, scripted or random".into());
+            if matches!(k, TeamKind::Human | TeamKind::External) {
+                return bad(format!(
+                    "`{k}` needs the desktop app or the Python API; an experiment takes aspl, q, scripted or random"
+                ));
             }
         }
         if self.eval.every > 0 && (self.eval.games == 0 || self.eval.cycles == 0) {

@@ -15,7 +15,7 @@ use super::aspl::{LEVELS, RuleConfig};
 use super::attempts::MetricRules;
 use super::discretize::StateEncoding;
 use super::field::PotentialWeights;
-use super::pitch::{Pitch, PitchSize, Team};
+use super::pitch::{Pitch, PitchSize, RobotId, Team};
 use super::qlearning::LearnConfig;
 
 /// The commented default configuration, as printed by `aspl-soccer config`.
@@ -38,16 +38,21 @@ pub enum TeamKind {
     Random,
     /// One robot driven from the keyboard (desktop app only); the others stand still.
     Human,
+    /// Every robot's action comes from outside at each decision cycle (the Python API,
+    /// [`crate::sim::Session::act`]); a robot given nothing plays its level's neutral
+    /// action.
+    External,
 }
 
 impl TeamKind {
     /// Every kind, for listings and error messages.
-    pub const ALL: [TeamKind; 5] = [
+    pub const ALL: [TeamKind; 6] = [
         TeamKind::Aspl,
         TeamKind::Q,
         TeamKind::Scripted,
         TeamKind::Random,
         TeamKind::Human,
+        TeamKind::External,
     ];
 
     /// The name used in files and on the command line.
@@ -58,6 +63,7 @@ impl TeamKind {
             TeamKind::Scripted => "scripted",
             TeamKind::Random => "random",
             TeamKind::Human => "human",
+            TeamKind::External => "external",
         }
     }
 
@@ -97,6 +103,15 @@ pub struct TeamConfig {
     pub kind: TeamKind,
     /// Robots on the pitch, 1 to 11.
     pub size: usize,
+    /// How many of the team's robots, from number 1 up, take their actions from outside
+    /// (as a team of kind `external` does) while the others play `kind`: a learner in
+    /// Python with teammates of another kind. 0 (the default) to `size`.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub external: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// Rules of the referee.
@@ -164,6 +179,7 @@ impl Default for TeamConfig {
         TeamConfig {
             kind: TeamKind::Aspl,
             size: 5,
+            external: 0,
         }
     }
 }
@@ -176,10 +192,12 @@ impl Default for SimConfig {
             blue: TeamConfig {
                 kind: TeamKind::Aspl,
                 size: 5,
+                external: 0,
             },
             yellow: TeamConfig {
                 kind: TeamKind::Q,
                 size: 5,
+                external: 0,
             },
             cycles_per_game: 3000,
             steps_per_cycle: 6,
@@ -294,6 +312,13 @@ impl SimConfig {
         }
     }
 
+    /// Whether robot `id` takes its actions from outside: its team is `external`, or it is
+    /// one of the team's first `external` robots.
+    pub fn is_external(&self, id: RobotId) -> bool {
+        let t = self.team(id.team);
+        t.kind == TeamKind::External || usize::from(id.number) <= t.external
+    }
+
     /// The resolved pitch.
     pub fn pitch(&self) -> Pitch {
         Pitch::from_size(self.pitch, self.blue.size.max(self.yellow.size))
@@ -319,6 +344,13 @@ impl SimConfig {
                     &format!("{}.size", team.name()),
                     t.size,
                     &format!("a team has 1 to {MAX_TEAM_SIZE} robots"),
+                ));
+            }
+            if t.external > t.size {
+                return Err(out_of_range(
+                    &format!("{}.external", team.name()),
+                    t.external,
+                    &format!("at most the team's {} robots", t.size),
                 ));
             }
         }

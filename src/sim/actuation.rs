@@ -10,8 +10,8 @@ use rand_distr::StandardNormal;
 
 use super::sensing::pose;
 use super::{
-    Ball, ChosenAction, HumanCommand, KickEvent, MatchConfig, MatchPitch, MatchState,
-    PotentialField, Robot, RobotRng, SimSystems, StepEvents,
+    Ball, ChosenAction, ExternalAction, ExternalCommand, HumanCommand, KickEvent, MatchConfig,
+    MatchPitch, MatchState, PotentialField, Robot, RobotRng, SimSystems, StepEvents,
 };
 use crate::logic::action::{ActionInput, Command, Noise, heading_vec, kickable, plan};
 use crate::logic::aspl::Level;
@@ -36,6 +36,7 @@ fn apply_actions(
             &Transform,
             &PotentialField,
             &HumanCommand,
+            &ExternalCommand,
             &mut ChosenAction,
             &mut ExternalForce,
             &mut Velocity,
@@ -62,9 +63,17 @@ fn apply_actions(
     let p = &config.robot;
     let noise = &config.noise;
     let cycle_s = config.steps_per_cycle as f32 * config.dt();
-    for (robot, t, field, human, mut chosen, mut force, mut vel, mut rng) in &mut robots {
+    for (robot, t, field, human, external, mut chosen, mut force, mut vel, mut rng) in &mut robots {
+        // An external robot's raw command, if it has one (it replaces the level's plan).
+        let raw = match external.0 {
+            Some(ExternalAction::Raw { drive, kick }) if config.is_external(robot.id) => {
+                Some((drive.clamp_length_max(1.0), kick.clamp(0.0, 1.0)))
+            }
+            _ => None,
+        };
         // Between cycle starts only a possible kick is left to decide.
-        let may_kick_now = !chosen.kicked && (chosen.level.is_kick() || human.kick);
+        let may_kick_now = !chosen.kicked
+            && (chosen.level.is_kick() || human.kick || raw.is_some_and(|(_, k)| k > 0.0));
         if !state.decision_step && !may_kick_now {
             continue;
         }
@@ -88,7 +97,14 @@ fn apply_actions(
         };
         let human_driven = config.team(id.team).kind == TeamKind::Human
             && (human.drive != Vec2::ZERO || human.kick);
-        let mut cmd = if human_driven {
+        let mut cmd = if let Some((drive, kick)) = raw {
+            let kick = (kick > 0.0 && !chosen.kicked && kickable(&inp, p))
+                .then(|| heading_vec(heading) * (kick * p.kick_speed_max_mps));
+            Command {
+                drive: drive * p.force_max_n,
+                kick,
+            }
+        } else if human_driven {
             let kick = (human.kick && !chosen.kicked && kickable(&inp, p))
                 .then(|| heading_vec(heading) * p.kick_speed_max_mps);
             Command {

@@ -5,8 +5,9 @@ use bevy::prelude::*;
 use rand::RngExt;
 
 use super::{
-    AsplLevel, ChosenAction, GameStats, LearnControl, Learner, MatchConfig, MatchPitch, MatchState,
-    Perception, Policies, PotentialField, Robot, RobotRng, SimSystems,
+    AsplLevel, ChosenAction, ExternalAction, ExternalCommand, GameStats, LearnControl, Learner,
+    MatchConfig, MatchPitch, MatchState, Perception, Policies, PotentialField, Robot, RobotRng,
+    SimSystems,
 };
 use crate::logic::aspl::{
     ALL_ACTIONS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context, select_level,
@@ -82,8 +83,9 @@ fn select_levels(
     mut robots: Query<(&Robot, &PotentialField, &mut AsplLevel)>,
 ) {
     for (robot, field, mut level) in &mut robots {
-        // Only ASPL robots use ε; the others get their level from the action they choose.
-        if config.team(robot.id.team).kind == TeamKind::Aspl {
+        // Only ASPL and external robots use ε; the others get their level from the action
+        // they choose (an external robot's may override it).
+        if config.team(robot.id.team).kind == TeamKind::Aspl || config.is_external(robot.id) {
             level.0 = select_level(&field.context, &config.rule);
         }
     }
@@ -104,6 +106,7 @@ fn choose_actions(
         &mut ChosenAction,
         &mut Learner,
         &mut RobotRng,
+        &ExternalCommand,
     )>,
     mut weights: Local<Vec<f32>>,
 ) {
@@ -114,8 +117,29 @@ fn choose_actions(
     );
     let pessimism = config.learning.greedy_pessimism;
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
-    for (robot, perception, field, mut level, mut chosen, mut learner, mut rng) in &mut robots {
+    for (robot, perception, field, mut level, mut chosen, mut learner, mut rng, external) in
+        &mut robots
+    {
         let team = robot.id.team;
+        if config.is_external(robot.id) {
+            // Decided outside, every cycle: no hold, no table, no history.
+            let (lvl, action) = match external.0 {
+                Some(ExternalAction::Subspace(a)) => (level.0, a),
+                Some(ExternalAction::Level(l, a)) => (l, a),
+                None | Some(ExternalAction::Raw { .. }) => (level.0, NEUTRAL_ACTION),
+            };
+            level.0 = lvl;
+            *chosen = ChosenAction {
+                level: lvl,
+                action,
+                receiver: field.context.free_teammate.map(|(n, _)| n),
+                state: config.state.encode_level(perception, &pitch, lvl),
+                kicked: false,
+                held: 0,
+            };
+            stats.teams[team].levels[lvl.index()] += 1;
+            continue;
+        }
         let kind = config.team(team).kind;
         let s = if kind == TeamKind::Aspl {
             config.state.encode_level(perception, &pitch, level.0)
@@ -187,6 +211,8 @@ fn choose_actions(
             }
             // The human's own robot is driven by `HumanCommand`; the others hold position.
             TeamKind::Human => (Level::Search, action_index(2, 3)),
+            // Every robot of an external team is decided above.
+            TeamKind::External => continue,
         };
         level.0 = lvl;
         *chosen = ChosenAction {

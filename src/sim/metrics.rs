@@ -58,6 +58,20 @@ impl TeamStats {
             *a += b;
         }
     }
+
+    /// Takes `other` (counted earlier, so at most `self`) out of `self`.
+    pub fn sub(&mut self, other: &TeamStats) {
+        self.goals -= other.goals;
+        self.kicks -= other.kicks;
+        self.shots -= other.shots;
+        self.shots_scored -= other.shots_scored;
+        self.passes -= other.passes;
+        self.passes_completed -= other.passes_completed;
+        self.collisions_own -= other.collisions_own;
+        for (a, b) in self.levels.iter_mut().zip(other.levels) {
+            *a -= b;
+        }
+    }
 }
 
 /// Counters of the current game.

@@ -4,7 +4,9 @@
 use bevy::prelude::*;
 
 use super::{Ball, MatchConfig, MatchPitch, Perception, Robot, SimSystems};
-use crate::logic::pitch::RobotId;
+use crate::logic::config::SimConfig;
+use crate::logic::field::LocalView;
+use crate::logic::pitch::{Pitch, RobotId};
 
 pub(super) fn plugin(app: &mut App) {
     // Observations are built before any robot decides.
@@ -21,7 +23,7 @@ pub fn pose(t: &Transform) -> (Vec2, f32) {
 
 /// The keeper's spot: on the line from its goal centre towards the ball, 30 % of the goal
 /// width out, so it stands between the ball and the goal.
-fn guard_spot(pitch: &crate::logic::pitch::Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
+fn guard_spot(pitch: &Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
     let out = Vec2::new(-own_goal.x.signum(), 0.0);
     let mut dir = (ball - own_goal).normalize_or(out);
     // A ball level with or behind the goal line: stay in front of the goal.
@@ -47,40 +49,57 @@ fn update_perception(
     // Canonical order, so every list below is sorted by team and shirt number.
     snapshot.sort_by_key(|(id, _)| *id);
     let ball = ball.translation.truncate();
+    for (robot, t, mut p) in &mut robots {
+        let (me, heading) = pose(t);
+        perceive(
+            &config.0, &pitch.0, robot, me, heading, ball, &snapshot, &mut p.0,
+        );
+    }
+}
+
+/// Robot `robot`'s view at pose (`me`, `heading`) with the ball at `ball` and every robot at
+/// the positions of `snapshot` (sorted by id): the one definition of what a robot sees, for
+/// the decision step and for [`super::Session::observe`].
+pub(super) fn perceive(
+    config: &SimConfig,
+    pitch: &Pitch,
+    robot: &Robot,
+    me: Vec2,
+    heading: f32,
+    ball: Vec2,
+    snapshot: &[(RobotId, Vec2)],
+    view: &mut LocalView,
+) {
     let range2 = config.view_range_m.map(|r| r * r);
     let rule = &config.rule;
-    for (robot, t, mut p) in &mut robots {
-        let id = robot.id;
-        let (me, heading) = pose(t);
-        let view = &mut p.0;
-        view.team = Some(id.team);
-        view.number = id.number;
-        view.me = me;
-        view.heading = heading;
-        view.ball = ball;
-        view.goal = pitch.opponent_goal(id.team);
-        view.own_goal = pitch.own_goal(id.team);
-        view.keeper = rule.keeper && id.number == 1 && config.team(id.team).size >= 4;
-        view.home = if view.keeper {
-            guard_spot(&pitch, view.own_goal, ball)
-        } else if rule.home_follows_ball != 0.0 {
-            let limit = pitch.half_length() - 0.1;
-            let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);
-            Vec2::new(x, robot.home.y)
+    let id = robot.id;
+    view.team = Some(id.team);
+    view.number = id.number;
+    view.me = me;
+    view.heading = heading;
+    view.ball = ball;
+    view.goal = pitch.opponent_goal(id.team);
+    view.own_goal = pitch.own_goal(id.team);
+    view.keeper = rule.keeper && id.number == 1 && config.team(id.team).size >= 4;
+    view.home = if view.keeper {
+        guard_spot(pitch, view.own_goal, ball)
+    } else if rule.home_follows_ball != 0.0 {
+        let limit = pitch.half_length() - 0.1;
+        let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);
+        Vec2::new(x, robot.home.y)
+    } else {
+        robot.home
+    };
+    view.opponents.clear();
+    view.teammates.clear();
+    for &(other, pos) in snapshot {
+        if other == id || range2.is_some_and(|r2| pos.distance_squared(me) > r2) {
+            continue;
+        }
+        if other.team == id.team {
+            view.teammates.push((other.number, pos));
         } else {
-            robot.home
-        };
-        view.opponents.clear();
-        view.teammates.clear();
-        for &(other, pos) in snapshot.iter() {
-            if other == id || range2.is_some_and(|r2| pos.distance_squared(me) > r2) {
-                continue;
-            }
-            if other.team == id.team {
-                view.teammates.push((other.number, pos));
-            } else {
-                view.opponents.push(pos);
-            }
+            view.opponents.push(pos);
         }
     }
 }

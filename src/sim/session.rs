@@ -20,18 +20,23 @@ use bevy::prelude::*;
 use bevy_rapier2d::prelude::ExternalForce;
 
 use super::referee::learner_on;
+use super::sensing::perceive;
+use super::spawn::kickoff_heading;
 use super::{
     AsplLevel, Ball, ChosenAction, GameLog, GameReport, GameStats, HumanCommand, KickEvent,
     LearnControl, Learner, MatchConfig, MatchPitch, MatchState, Perception, Policies,
     PotentialField, Robot, SimControl, StepEvents, TrialEnd, headless_app, pose,
 };
+use super::{ExternalAction, ExternalCommand};
 use crate::logic::aspl::{Level, SUBSPACE};
+use crate::logic::aspl::{rule_context, select_level};
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
-use crate::logic::field::Potentials;
+use crate::logic::field::{LocalView, Potentials, potentials};
 use crate::logic::pitch::Pitch;
 use crate::logic::policy::TeamPolicy;
 use crate::logic::qlearning::{beta_at, boltzmann_probs};
 use crate::logic::team::{PerTeam, RobotId, Team};
+use bevy_rapier2d::prelude::Velocity;
 use serde::{Deserialize, Serialize};
 
 use super::RobotRng;
@@ -169,10 +174,11 @@ pub struct Between {
     pub streams: Vec<(RobotId, String)>,
 }
 
-/// A running match: the simulation's headless app, held whole and reachable only through
-/// these methods.
+/// A running match: the world of the simulation's headless app, reachable only through
+/// these methods. The session keeps the app's world alone (the app's runner is not `Send`),
+/// so a session can move to another thread (the Python API's worker threads).
 pub struct Session {
-    app: App,
+    world: World,
     schedule: BetaSchedule,
     steps: u64,
 }
@@ -186,7 +192,7 @@ impl Session {
         learning: Learning,
     ) -> Result<Session, ConfigError> {
         let mut app = headless_app(config)?;
-        let world = app.world_mut();
+        let mut world = std::mem::take(app.world_mut());
         let mut have = world.resource_mut::<Policies>();
         for (slot, p) in have.0.0.iter_mut().zip(policies.0) {
             if p.is_some() {
@@ -195,7 +201,7 @@ impl Session {
         }
         world.resource_mut::<LearnControl>().learning = learning.on;
         let mut session = Session {
-            app,
+            world,
             schedule: learning.schedule,
             steps: 0,
         };
@@ -204,11 +210,11 @@ impl Session {
     }
 
     fn world(&self) -> &World {
-        self.app.world()
+        &self.world
     }
 
     fn world_mut(&mut self) -> &mut World {
-        self.app.world_mut()
+        &mut self.world
     }
 
     fn apply_schedule(&mut self) {
@@ -279,34 +285,32 @@ impl Session {
         let per_cycle = self.config().steps_per_cycle;
         let base = self.steps;
         let mut done = 0u32;
-        self.app
-            .world_mut()
-            .schedule_scope(FixedUpdate, |world, schedule| {
-                let mut ball = world.query_filtered::<&Transform, With<Ball>>();
-                while limit.is_none_or(|n| done < n)
-                    && !deadline
-                        .is_some_and(|d| at_cycle_boundary(world, per_cycle) && Instant::now() >= d)
-                {
-                    schedule.run(world);
-                    done += 1;
-                    if let Some(f) = on_step.as_mut() {
-                        let at = ball
-                            .single(world)
-                            .map_or(Vec2::ZERO, |t| t.translation.truncate());
-                        let events = world.resource::<StepEvents>();
-                        f(&StepView {
-                            step: base + u64::from(done),
-                            ball: at,
-                            kicks: &events.kicks,
-                            collisions: &events.collisions,
-                            trial_end: events.trial_end,
-                        });
-                    }
-                    if until_game_over && world.resource::<MatchState>().game_over {
-                        break;
-                    }
+        self.world.schedule_scope(FixedUpdate, |world, schedule| {
+            let mut ball = world.query_filtered::<&Transform, With<Ball>>();
+            while limit.is_none_or(|n| done < n)
+                && !deadline
+                    .is_some_and(|d| at_cycle_boundary(world, per_cycle) && Instant::now() >= d)
+            {
+                schedule.run(world);
+                done += 1;
+                if let Some(f) = on_step.as_mut() {
+                    let at = ball
+                        .single(world)
+                        .map_or(Vec2::ZERO, |t| t.translation.truncate());
+                    let events = world.resource::<StepEvents>();
+                    f(&StepView {
+                        step: base + u64::from(done),
+                        ball: at,
+                        kicks: &events.kicks,
+                        collisions: &events.collisions,
+                        trial_end: events.trial_end,
+                    });
                 }
-            });
+                if until_game_over && world.resource::<MatchState>().game_over {
+                    break;
+                }
+            }
+        });
         self.steps += u64::from(done);
         done
     }
@@ -387,6 +391,12 @@ impl Session {
         self.world_mut().resource_mut::<SimControl>().new_game = true;
     }
 
+    /// Puts robots and ball back to the kick-off positions at the next step (a new trial),
+    /// keeping the clock and the score.
+    pub fn kick_off(&mut self) {
+        self.world_mut().resource_mut::<SimControl>().kick_off = true;
+    }
+
     /// Moves the ball to `at` (clamped inside the pitch) and stops it, at the next step.
     pub fn place_ball(&mut self, at: Vec2) {
         let pitch = self.pitch();
@@ -422,7 +432,7 @@ impl Session {
     /// stop) at once, not at the next game; stopping drops their unfinished histories.
     pub fn set_learning(&mut self, team: Team, on: bool) {
         let config = self.config().clone();
-        let world = self.app.world_mut();
+        let world = &mut self.world;
         world.resource_mut::<LearnControl>().learning[team] = on;
         let game = world.resource::<MatchState>().game;
         let control = world.resource::<LearnControl>().clone();
@@ -617,6 +627,204 @@ impl Session {
             beta,
             learning: learner && control.learning[id.team],
         })
+    }
+}
+
+/// A body's pose and motion.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Body {
+    /// Position (m).
+    pub pos: Vec2,
+    /// Heading (rad; 0 for the ball).
+    pub heading: f32,
+    /// Velocity (m/s).
+    pub velocity: Vec2,
+    /// Angular velocity (rad/s).
+    pub spin: f32,
+}
+
+/// What one robot will see when the next decision cycle begins ([`Session::observe`]).
+#[derive(Clone, Debug)]
+pub struct Observation {
+    /// Team and number.
+    pub id: RobotId,
+    /// Its pose and motion.
+    pub body: Body,
+    /// Its local view (the ball, both goals, its home, the robots within its range).
+    pub view: LocalView,
+    /// The robots within its range, in canonical order, with their motion.
+    pub seen: Vec<(RobotId, Body)>,
+    /// Its four potentials (equation 1).
+    pub potentials: Potentials,
+    /// The level the rule ε gives it.
+    pub level: Level,
+    /// The paper's discrete state i(p, t) (the pure-Q table's row).
+    pub state: u32,
+    /// Its state at that level as ASPL's table keys it
+    /// ([`crate::logic::discretize::StateEncoding::encode_level`]).
+    pub level_state: u32,
+}
+
+/// Every robot's [`Observation`] and the ball, at the start of the next decision cycle.
+#[derive(Clone, Debug)]
+pub struct Observations {
+    /// Every robot, in canonical order (Blue first, by number).
+    pub robots: Vec<Observation>,
+    /// The ball.
+    pub ball: Body,
+}
+
+impl Session {
+    /// Steps to the next decision-cycle boundary (a whole cycle from one), showing each step
+    /// to `on_step`. Returns the steps run.
+    pub fn run_cycle(&mut self, on_step: impl FnMut(&StepView)) -> u32 {
+        let per_cycle = u64::from(self.config().steps_per_cycle);
+        let world = self.world();
+        let s = world.resource::<MatchState>();
+        let fresh = !s.started || s.game_over || world.resource::<SimControl>().new_game;
+        let left = if fresh {
+            per_cycle
+        } else {
+            per_cycle - s.step % per_cycle
+        };
+        self.step_until(Some(left as u32), None, on_step)
+    }
+
+    /// Tells external robot `id` what to do from the next decision cycle on (until told
+    /// otherwise). Refuses a robot that is not external and an action out of range.
+    pub fn act(&mut self, id: RobotId, action: ExternalAction) -> Result<(), String> {
+        let config = self.config();
+        if usize::from(id.number) == 0 || usize::from(id.number) > config.team(id.team).size {
+            return Err(format!(
+                "there is no robot {} {}",
+                id.team.name(),
+                id.number
+            ));
+        }
+        if !config.is_external(id) {
+            return Err(format!(
+                "robot {} {} is not external (its team plays `{}`)",
+                id.team.name(),
+                id.number,
+                config.team(id.team).kind
+            ));
+        }
+        match action {
+            ExternalAction::Subspace(a) | ExternalAction::Level(_, a) if a >= SUBSPACE => {
+                return Err(format!(
+                    "action index {a} is out of range: a subspace has {SUBSPACE} actions (d · 5 + f)"
+                ));
+            }
+            ExternalAction::Raw { drive, kick } if !(drive.is_finite() && kick.is_finite()) => {
+                return Err("a raw action must be finite".into());
+            }
+            _ => {}
+        }
+        let world = self.world_mut();
+        let mut q = world.query::<(&Robot, &mut ExternalCommand)>();
+        for (robot, mut cmd) in q.iter_mut(world) {
+            if robot.id == id && cmd.0 != Some(action) {
+                cmd.0 = Some(action);
+            }
+        }
+        Ok(())
+    }
+
+    /// What every robot will see when the next decision cycle begins: the current bodies,
+    /// or the kick-off positions when the next step kicks off (a new game, after a goal),
+    /// through the same perception, potentials, rule ε and state encoding as the decision
+    /// step itself. Meant for cycle boundaries, where an external robot decides.
+    pub fn observe(&mut self) -> Observations {
+        let world = &mut self.world;
+        let mut bodies = world.query::<(&Robot, &Transform, &Velocity)>();
+        let mut robots: Vec<(Robot, Body)> = bodies
+            .iter(world)
+            .map(|(r, t, v)| {
+                let (pos, heading) = pose(t);
+                (
+                    *r,
+                    Body {
+                        pos,
+                        heading,
+                        velocity: v.linear,
+                        spin: v.angular,
+                    },
+                )
+            })
+            .collect();
+        robots.sort_by_key(|(r, _)| r.id);
+        let mut ball_q = world.query_filtered::<(&Transform, &Velocity), With<Ball>>();
+        let mut ball = ball_q
+            .iter(world)
+            .next()
+            .map_or(Body::default(), |(t, v)| Body {
+                pos: t.translation.truncate(),
+                heading: 0.0,
+                velocity: v.linear,
+                spin: v.angular,
+            });
+        let world = &self.world;
+        let config = &world.resource::<MatchConfig>().0;
+        let pitch = world.resource::<MatchPitch>().0;
+        let state = world.resource::<MatchState>();
+        let control = world.resource::<SimControl>();
+        if !state.started || state.game_over || control.new_game || control.kick_off {
+            for (robot, body) in &mut robots {
+                *body = Body {
+                    pos: robot.home,
+                    heading: kickoff_heading(robot.id.team),
+                    ..Body::default()
+                };
+            }
+            ball = Body::default();
+        }
+        if let Some(at) = control.place_ball {
+            ball = Body {
+                pos: at,
+                ..Body::default()
+            };
+        }
+        let snapshot: Vec<(RobotId, Vec2)> = robots.iter().map(|(r, b)| (r.id, b.pos)).collect();
+        let range2 = config.view_range_m.map(|r| r * r);
+        let robots = robots
+            .iter()
+            .map(|(robot, body)| {
+                let mut view = LocalView::default();
+                perceive(
+                    config,
+                    &pitch,
+                    robot,
+                    body.pos,
+                    body.heading,
+                    ball.pos,
+                    &snapshot,
+                    &mut view,
+                );
+                let pot = potentials(&view, &config.potentials);
+                let context =
+                    rule_context(&view, &pot, &pitch, &config.potentials, config.rule.press);
+                let level = select_level(&context, &config.rule);
+                let seen = robots
+                    .iter()
+                    .filter(|(o, b)| {
+                        o.id != robot.id
+                            && !range2.is_some_and(|r2| b.pos.distance_squared(body.pos) > r2)
+                    })
+                    .map(|(o, b)| (o.id, *b))
+                    .collect();
+                Observation {
+                    id: robot.id,
+                    body: *body,
+                    state: config.state.encode(&view, &pitch),
+                    level_state: config.state.encode_level(&view, &pitch, level),
+                    view,
+                    seen,
+                    potentials: pot,
+                    level,
+                }
+            })
+            .collect();
+        Observations { robots, ball }
     }
 }
 

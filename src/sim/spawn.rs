@@ -7,9 +7,9 @@ use rand::SeedableRng;
 use rand::rngs::ChaCha8Rng;
 
 use super::{
-    AsplLevel, Ball, BallTracker, ChosenAction, GameLog, GameStats, HumanCommand, LearnControl,
-    Learner, MatchConfig, MatchPitch, MatchState, Perception, Policies, PotentialField, Robot,
-    RobotRng, SimControl, StepEvents, Wall,
+    AsplLevel, Ball, BallTracker, ChosenAction, ExternalCommand, GameLog, GameStats, HumanCommand,
+    LearnControl, Learner, MatchConfig, MatchPitch, MatchState, Perception, Policies,
+    PotentialField, Robot, RobotRng, SimControl, StepEvents, Wall,
 };
 use crate::logic::config::SimConfig;
 use crate::logic::pitch::*;
@@ -142,6 +142,7 @@ fn spawn_robots(mut commands: Commands, config: Res<MatchConfig>, pitch: Res<Mat
                 },
                 RobotRng(robot_rng(config.seed, id)),
                 HumanCommand::default(),
+                ExternalCommand::default(),
             ),
             (
                 RigidBody::Dynamic,

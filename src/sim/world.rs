@@ -120,6 +120,29 @@ pub struct HumanCommand {
     pub kick: bool,
 }
 
+/// The action of an external robot (the Python API) for the next decision cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExternalAction {
+    /// Index d · 5 + f inside the subspace of the level the rule ε chose (the paper's
+    /// choice, made from outside).
+    Subspace(usize),
+    /// A level and the index d · 5 + f inside its subspace.
+    Level(Level, usize),
+    /// A drive (pitch coordinates, length at most 1 of the full force) and a kick along the
+    /// heading at this fraction of the full kick speed (0: no kick) at the cycle's first
+    /// kickable step.
+    Raw {
+        /// Drive direction and throttle.
+        drive: Vec2,
+        /// Kick speed as a fraction of the full kick, 0 to 1.
+        kick: f32,
+    },
+}
+
+/// What an external robot was told to do this cycle (`None`: its level's neutral action).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct ExternalCommand(pub Option<ExternalAction>);
+
 /// The clock and score of the match.
 #[derive(Resource, Clone, Debug, Default)]
 pub struct MatchState {

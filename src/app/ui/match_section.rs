@@ -7,7 +7,11 @@ pub(super) fn kind_combo(ui: &mut egui::Ui, front: &mut Front, team: Team) {
     egui::ComboBox::from_id_salt(("kind", team.index()))
         .selected_text(kind.name())
         .show_ui(ui, |ui| {
-            for k in TeamKind::ALL {
+            // `external` robots wait for actions from the Python API: nothing to pick here.
+            for k in TeamKind::ALL
+                .into_iter()
+                .filter(|&k| k != TeamKind::External)
+            {
                 ui.selectable_value(&mut kind, k, k.name());
             }
         });

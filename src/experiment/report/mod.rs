@@ -429,6 +429,7 @@ pub fn algorithm_name(k: TeamKind) -> &'static str {
         TeamKind::Scripted => "scripted",
         TeamKind::Random => "random",
         TeamKind::Human => "human",
+        TeamKind::External => "external",
     }
 }
 
