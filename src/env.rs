@@ -13,7 +13,7 @@
 //!
 //! Everything goes through [`Session`]; the same seed and actions give the same bits.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, mpsc};
 
 use bevy::math::Vec2;
 
@@ -250,6 +250,11 @@ impl EnvSpec {
         })
     }
 
+    /// Whether robot `id` is one of the controlled robots.
+    pub fn is_agent(&self, id: RobotId) -> bool {
+        id.team == self.control && usize::from(id.number) <= self.agents
+    }
+
     /// The controlled robots, in agent order.
     pub fn agent_ids(&self) -> Vec<RobotId> {
         (1..=self.agents)
@@ -280,7 +285,11 @@ impl EnvSpec {
 
     /// Numbers per agent in a `features` observation.
     pub fn obs_width(&self) -> usize {
-        self.feature_names().len()
+        // The 29 of the robot itself, then 5 per teammate and per opponent (a test keeps
+        // this equal to the names' count).
+        let own = self.config.team(self.control).size;
+        let other = self.config.team(self.control.opponent()).size;
+        29 + 5 * (own - 1 + other)
     }
 
     /// The name of every number of a `features` observation, in order. Positions and
@@ -355,9 +364,27 @@ impl EnvSpec {
         n
     }
 
+    /// Checks the actions of one env's agents (`ints` or `floats`, the agents' numbers one
+    /// after the other).
+    pub fn parse(&self, ints: &[i64], floats: &[f32]) -> Result<Vec<ExternalAction>, String> {
+        let w = self.action_space.width();
+        (0..self.agents)
+            .map(|a| {
+                let r = a * w..(a + 1) * w;
+                let (i, f) = if self.action_space == ActionSpace::Raw {
+                    (&[][..], &floats[r])
+                } else {
+                    (&ints[r], &[][..])
+                };
+                self.action(i, f, a)
+            })
+            .collect()
+    }
+
     /// An agent's action from its numbers (`ints` for the discrete spaces, `floats` for
-    /// `raw`), range-checked; `who` names it in the error.
-    fn action(&self, ints: &[i64], floats: &[f32], who: &str) -> Result<ExternalAction, String> {
+    /// `raw`), range-checked; the error names agent `agent`.
+    fn action(&self, ints: &[i64], floats: &[f32], agent: usize) -> Result<ExternalAction, String> {
+        let who = format_args!("{}_{agent}", self.control.name());
         let check = |name: &str, v: i64, n: i64| {
             if (0..n).contains(&v) {
                 Ok(v as usize)
@@ -453,7 +480,7 @@ impl Env {
     /// A match of `spec` with the seed `seed`.
     pub fn new(spec: Arc<EnvSpec>, seed: u64) -> Result<Env, String> {
         let mut session = Self::build_session(&spec, seed)?;
-        let obs = session.observe();
+        let obs = session.observe(|id| spec.is_agent(id));
         Ok(Env {
             spec,
             session,
@@ -497,7 +524,8 @@ impl Env {
         }
         self.ended = false;
         self.cycles = 0;
-        self.obs = self.session.observe();
+        let spec = &self.spec;
+        self.obs = self.session.observe(|id| spec.is_agent(id));
         Ok(())
     }
 
@@ -509,19 +537,7 @@ impl Env {
     /// Checks the actions of this env's agents (`ints` or `floats`, the agents' numbers
     /// one after the other), without playing them.
     pub fn parse(&self, ints: &[i64], floats: &[f32]) -> Result<Vec<ExternalAction>, String> {
-        let w = self.spec.action_space.width();
-        let names = self.spec.agent_names();
-        (0..self.spec.agents)
-            .map(|a| {
-                let r = a * w..(a + 1) * w;
-                let (i, f) = if self.spec.action_space == ActionSpace::Raw {
-                    (&[][..], &floats[r])
-                } else {
-                    (&ints[r], &[][..])
-                };
-                self.spec.action(i, f, &names[a])
-            })
-            .collect()
+        self.spec.parse(ints, floats)
     }
 
     /// Plays one decision cycle with `actions` (from [`Env::parse`]).
@@ -565,7 +581,8 @@ impl Env {
         };
         self.ended = terminated || truncated;
         self.cycles += 1;
-        self.obs = self.session.observe();
+        let spec = &self.spec;
+        self.obs = self.session.observe(|id| spec.is_agent(id));
         StepOut {
             reward,
             terminated,
@@ -586,12 +603,7 @@ impl Env {
 
     /// The observation of every agent at the start of the next cycle.
     pub fn observations(&self) -> impl Iterator<Item = &Observation> {
-        let team = self.spec.control;
-        let agents = self.spec.agents;
-        self.obs
-            .robots
-            .iter()
-            .filter(move |o| o.id.team == team && usize::from(o.id.number) <= agents)
+        self.obs.robots.iter()
     }
 
     /// The level the rule ε gives each agent now.
@@ -658,8 +670,7 @@ impl Env {
             out[i] = v;
             i += 1;
         };
-        for o in &self.obs.robots {
-            let b = &o.body;
+        for (_, b) in &self.obs.bodies {
             for v in [
                 b.pos.x,
                 b.pos.y,
@@ -688,16 +699,17 @@ impl Env {
         }
     }
 
-    /// Every robot and the ball as they stand now (for a picture).
-    pub fn bodies(&self) -> (Vec<(RobotId, Body, Level)>, Body) {
-        (
-            self.obs
-                .robots
-                .iter()
-                .map(|o| (o.id, o.body, o.level))
-                .collect(),
-            self.obs.ball,
-        )
+    /// Every robot with its current level, and the ball, as they stand now (a picture).
+    pub fn bodies(&mut self) -> (Vec<(RobotId, Body, Level)>, Body) {
+        let levels = self.session.robots();
+        let robots = self
+            .obs
+            .bodies
+            .iter()
+            .zip(levels)
+            .map(|((id, b), view)| (*id, *b, view.level))
+            .collect();
+        (robots, self.obs.ball)
     }
 }
 
@@ -802,11 +814,95 @@ from_name!(
     ]
 );
 
-/// Many envs of one spec, stepped together on worker threads.
+/// Many envs of one spec, stepped together on persistent worker threads: worker `k` always
+/// steps the same envs (its part), so what a match allocates stays with one thread.
 pub struct Batch {
-    envs: Vec<Env>,
-    threads: usize,
+    spec: Arc<EnvSpec>,
+    /// The envs, `chunk` to a part (the last part may be shorter).
+    parts: Vec<Arc<Mutex<Vec<Env>>>>,
+    chunk: usize,
+    len: usize,
+    /// One per part, or none: the calling thread steps everything.
+    workers: Vec<Worker>,
     autoreset: Autoreset,
+}
+
+/// A worker thread and its channels.
+struct Worker {
+    jobs: Option<mpsc::Sender<Job>>,
+    /// In a mutex only so that a batch is `Sync` (the Python class must be).
+    done: Mutex<mpsc::Receiver<Bufs>>,
+    handle: Option<std::thread::JoinHandle<()>>,
+}
+
+/// One step of a part: its envs' actions and the buffers to write into.
+struct Job {
+    actions: Vec<Vec<ExternalAction>>,
+    out: Bufs,
+}
+
+/// A part's outputs, owned (they travel between threads).
+#[derive(Default)]
+struct Bufs {
+    steps: Vec<StepOut>,
+    features: Option<Vec<f32>>,
+    rows: Option<Vec<i64>>,
+    levels: Option<Vec<i64>>,
+    finals: Option<Vec<f32>>,
+}
+
+impl Bufs {
+    fn view(&mut self) -> BatchOut<'_> {
+        BatchOut {
+            steps: &mut self.steps,
+            features: self.features.as_deref_mut(),
+            rows: self.rows.as_deref_mut(),
+            levels: self.levels.as_deref_mut(),
+            final_features: self.finals.as_deref_mut(),
+        }
+    }
+}
+
+impl Drop for Batch {
+    fn drop(&mut self) {
+        for w in &mut self.workers {
+            w.jobs.take();
+        }
+        for w in &mut self.workers {
+            if let Some(h) = w.handle.take() {
+                let _ = h.join();
+            }
+        }
+    }
+}
+
+/// Steps `envs` with `acts` and writes their outputs (env `i` of `out` is `envs[i]`).
+fn run_part(
+    envs: &mut [Env],
+    acts: &[Vec<ExternalAction>],
+    autoreset: Autoreset,
+    mut out: BatchOut<'_>,
+) {
+    for (i, (env, a)) in envs.iter_mut().zip(acts).enumerate() {
+        let width = env.spec.obs_width() * env.spec.agents;
+        let step = if autoreset == Autoreset::NextStep && env.ended() {
+            env.reset(None).expect("a reset without a seed");
+            StepOut {
+                reset: true,
+                ..StepOut::default()
+            }
+        } else {
+            env.step(a)
+        };
+        out.steps[i] = step;
+        if autoreset == Autoreset::SameStep && env.ended() {
+            if let Some(f) = out.final_features.as_deref_mut() {
+                env.write_features(&mut f[i * width..(i + 1) * width]);
+            }
+            env.reset(None).expect("a reset without a seed");
+        }
+        env.write_out(&mut out, i);
+    }
 }
 
 impl Batch {
@@ -822,20 +918,60 @@ impl Batch {
             return Err("a batch needs at least one env".into());
         }
         let spec = Arc::new(spec);
-        let envs = seeds
-            .iter()
-            .map(|&s| Env::new(spec.clone(), s))
-            .collect::<Result<Vec<_>, _>>()?;
+        let len = seeds.len();
+        let chunk = len.div_ceil(threads.max(1));
+        let mut parts = Vec::new();
+        for part in seeds.chunks(chunk) {
+            let envs = part
+                .iter()
+                .map(|&s| Env::new(spec.clone(), s))
+                .collect::<Result<Vec<_>, _>>()?;
+            parts.push(Arc::new(Mutex::new(envs)));
+        }
+        let workers = if parts.len() > 1 {
+            parts
+                .iter()
+                .enumerate()
+                .map(|(k, part)| {
+                    let (jobs, inbox) = mpsc::channel::<Job>();
+                    let (outbox, done) = mpsc::channel::<Bufs>();
+                    let part = part.clone();
+                    let handle = std::thread::Builder::new()
+                        .name(format!("aspl-soccer env worker {k}"))
+                        .spawn(move || {
+                            for mut job in inbox {
+                                let mut envs = part.lock().expect("an env worker panicked");
+                                run_part(&mut envs, &job.actions, autoreset, job.out.view());
+                                drop(envs);
+                                if outbox.send(job.out).is_err() {
+                                    break;
+                                }
+                            }
+                        })
+                        .map_err(|e| format!("cannot start an env worker thread: {e}"))?;
+                    Ok(Worker {
+                        jobs: Some(jobs),
+                        done: Mutex::new(done),
+                        handle: Some(handle),
+                    })
+                })
+                .collect::<Result<Vec<_>, String>>()?
+        } else {
+            Vec::new()
+        };
         Ok(Batch {
-            envs,
-            threads: threads.max(1),
+            spec,
+            parts,
+            chunk,
+            len,
+            workers,
             autoreset,
         })
     }
 
     /// The spec.
     pub fn spec(&self) -> &EnvSpec {
-        self.envs[0].spec()
+        &self.spec
     }
 
     /// When an ended env starts its next episode.
@@ -843,37 +979,58 @@ impl Batch {
         self.autoreset
     }
 
-    /// The envs.
-    pub fn envs(&self) -> &[Env] {
-        &self.envs
+    /// Envs in the batch.
+    pub fn len(&self) -> usize {
+        self.len
     }
 
-    /// One env.
-    pub fn env_mut(&mut self, i: usize) -> &mut Env {
-        &mut self.envs[i]
+    /// Whether the batch is empty (never: it has at least one env).
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Calls `f` with env `i` (between steps).
+    pub fn with_env<R>(&self, i: usize, f: impl FnOnce(&mut Env) -> R) -> R {
+        let mut part = self.parts[i / self.chunk]
+            .lock()
+            .expect("an env worker panicked");
+        f(&mut part[i % self.chunk])
+    }
+
+    /// Calls `f` with every env in order.
+    pub fn each_env(&self, mut f: impl FnMut(usize, &mut Env)) {
+        for (k, part) in self.parts.iter().enumerate() {
+            let mut part = part.lock().expect("an env worker panicked");
+            for (j, env) in part.iter_mut().enumerate() {
+                f(k * self.chunk + j, env);
+            }
+        }
     }
 
     /// Resets every env (with `seeds[i]` where given).
     pub fn reset(&mut self, seeds: Option<&[u64]>) -> Result<(), String> {
         if let Some(s) = seeds
-            && s.len() != self.envs.len()
+            && s.len() != self.len
         {
-            return Err(format!("{} seeds for {} envs", s.len(), self.envs.len()));
+            return Err(format!("{} seeds for {} envs", s.len(), self.len));
         }
-        for (i, env) in self.envs.iter_mut().enumerate() {
-            env.reset(seeds.map(|s| s[i]))?;
-        }
-        Ok(())
+        let mut result = Ok(());
+        self.each_env(|i, env| {
+            if result.is_ok() {
+                result = env.reset(seeds.map(|s| s[i]));
+            }
+        });
+        result
     }
 
     /// Steps every env with its agents' actions (`ints` or `floats`: envs × agents × the
     /// action space's width), after checking all of them: a bad action changes nothing.
-    /// Each worker thread also writes its envs' observations into `out` (those asked for),
-    /// after an env's reset where the autoreset mode makes one.
+    /// The workers also write their envs' observations into `out` (those asked for), after
+    /// an env's reset where the autoreset mode makes one.
     pub fn step(&mut self, actions: Actions<'_>, out: BatchOut<'_>) -> Result<(), String> {
-        let spec = self.spec();
+        let spec = &self.spec;
         let per_env = spec.agents * spec.action_space.width();
-        let need = per_env * self.envs.len();
+        let need = per_env * self.len;
         let (ints, floats) = match actions {
             Actions::Discrete(a) if spec.action_space != ActionSpace::Raw => (a, &[][..]),
             Actions::Continuous(a) if spec.action_space == ActionSpace::Raw => (&[][..], a),
@@ -893,66 +1050,76 @@ impl Batch {
         if got != need {
             return Err(format!(
                 "{got} action numbers for {} envs × {} agents × {} = {need}",
-                self.envs.len(),
+                self.len,
                 spec.agents,
                 spec.action_space.width()
             ));
         }
         let raw = spec.action_space == ActionSpace::Raw;
-        let parsed = self
-            .envs
-            .iter()
-            .enumerate()
-            .map(|(i, env)| {
+        let mut parsed = (0..self.len)
+            .map(|i| {
                 let r = i * per_env..(i + 1) * per_env;
                 if raw {
-                    env.parse(&[], &floats[r])
+                    spec.parse(&[], &floats[r])
                 } else {
-                    env.parse(&ints[r], &[])
+                    spec.parse(&ints[r], &[])
                 }
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let autoreset = self.autoreset;
-        let n = self.envs.len();
-        let chunk = n.div_ceil(self.threads);
-        let mut parts = out.split(n, chunk);
-        let work = |envs: &mut [Env], acts: &[Vec<ExternalAction>], mut out: BatchOut<'_>| {
-            let agents = envs[0].spec.agents;
-            let width = envs[0].spec.obs_width() * agents;
-            for (i, (env, a)) in envs.iter_mut().zip(acts).enumerate() {
-                let step = if autoreset == Autoreset::NextStep && env.ended() {
-                    env.reset(None).expect("a reset without a seed");
-                    StepOut {
-                        reset: true,
-                        ..StepOut::default()
-                    }
-                } else {
-                    env.step(a)
-                };
-                out.steps[i] = step;
-                if autoreset == Autoreset::SameStep && env.ended() {
-                    if let Some(f) = out.final_features.as_deref_mut() {
-                        env.write_features(&mut f[i * width..(i + 1) * width]);
-                    }
-                    env.reset(None).expect("a reset without a seed");
+        if self.workers.is_empty() {
+            let mut envs = self.parts[0].lock().expect("an env worker panicked");
+            run_part(&mut envs, &parsed, self.autoreset, out);
+            return Ok(());
+        }
+        let parts = out.split(self.len, self.chunk);
+        let mut acts = Vec::new();
+        while !parsed.is_empty() {
+            let rest = parsed.split_off(self.chunk.min(parsed.len()));
+            acts.push(std::mem::replace(&mut parsed, rest));
+        }
+        for ((w, a), part) in self.workers.iter().zip(acts).zip(&parts) {
+            let buf = |b: &Option<&mut [f32]>| b.as_ref().map(|b| vec![f32::NAN; b.len()]);
+            let ibuf = |b: &Option<&mut [i64]>| b.as_ref().map(|b| vec![0; b.len()]);
+            let job = Job {
+                actions: a,
+                out: Bufs {
+                    steps: vec![StepOut::default(); part.steps.len()],
+                    features: buf(&part.features),
+                    rows: ibuf(&part.rows),
+                    levels: ibuf(&part.levels),
+                    finals: buf(&part.final_features),
+                },
+            };
+            w.jobs
+                .as_ref()
+                .expect("a live worker")
+                .send(job)
+                .map_err(|_| "an env worker stopped".to_string())?;
+        }
+        for (w, mut part) in self.workers.iter().zip(parts) {
+            let got = w
+                .done
+                .lock()
+                .expect("only the stepping thread receives")
+                .recv()
+                .map_err(|_| "an env worker stopped".to_string())?;
+            part.steps.copy_from_slice(&got.steps);
+            for (to, from) in [
+                (part.features.as_deref_mut(), got.features.as_deref()),
+                (part.final_features.as_deref_mut(), got.finals.as_deref()),
+            ] {
+                if let (Some(to), Some(from)) = (to, from) {
+                    to.copy_from_slice(from);
                 }
-                env.write_out(&mut out, i);
             }
-        };
-        if self.threads == 1 || n == 1 {
-            let all = parts.pop().expect("one part");
-            work(&mut self.envs, &parsed, all);
-        } else {
-            std::thread::scope(|s| {
-                for ((envs, acts), part) in self
-                    .envs
-                    .chunks_mut(chunk)
-                    .zip(parsed.chunks(chunk))
-                    .zip(parts)
-                {
-                    s.spawn(move || work(envs, acts, part));
+            for (to, from) in [
+                (part.rows.as_deref_mut(), got.rows.as_deref()),
+                (part.levels.as_deref_mut(), got.levels.as_deref()),
+            ] {
+                if let (Some(to), Some(from)) = (to, from) {
+                    to.copy_from_slice(from);
                 }
-            });
+            }
         }
         Ok(())
     }
@@ -1011,7 +1178,7 @@ impl<'a> BatchOut<'a> {
 impl Env {
     /// Draws the match as it stands into `canvas` (the pitch, both teams with their levels'
     /// rings, the ball).
-    pub fn draw(&self, canvas: &mut crate::raster::Canvas) {
+    pub fn draw(&mut self, canvas: &mut crate::raster::Canvas) {
         use crate::logic::pitch::{BALL_RADIUS_M, ROBOT_SIZE_M};
         use crate::raster::{Frame, PitchShape, RobotMark, Side};
         let pitch = self.spec.config.pitch();

@@ -221,21 +221,21 @@ fn bad_actions_are_refused_by_name_and_change_nothing() {
         .step(Actions::Continuous(&[0.0; 4]), only(&mut steps))
         .unwrap_err();
     assert!(err.contains("integer"), "{err}");
-    assert_eq!(batch.envs()[0].spec().agents, 1);
-    let mut b0 = batch.env_mut(0).session().clock();
-    assert_eq!(b0.cycle, 0, "nothing stepped");
+    assert_eq!(batch.spec().agents, 1);
+    let clock = |b: &Batch| b.with_env(0, |e| e.session().clock());
+    assert_eq!(clock(&batch).cycle, 0, "nothing stepped");
     batch
         .step(Actions::Discrete(&[0, 1, 4, 4]), only(&mut steps))
         .unwrap();
-    b0 = batch.env_mut(0).session().clock();
-    assert_eq!(b0.cycle, 1);
+    assert_eq!(clock(&batch).cycle, 1);
     // A robot that is not external refuses actions.
-    let e = batch.env_mut(0).session();
     let id = RobotId {
         team: Team::Blue,
         number: 2,
     };
-    let err = e.act(id, ExternalAction::Subspace(0)).unwrap_err();
+    let err = batch
+        .with_env(0, |e| e.session().act(id, ExternalAction::Subspace(0)))
+        .unwrap_err();
     assert!(err.contains("not external"), "{err}");
 
     let raw = EnvSpec::new(
@@ -339,7 +339,7 @@ fn a_batch_on_threads_equals_its_envs_stepped_one_at_a_time() {
             resets += usize::from(want.reset);
             assert_eq!(out[i], want, "env {i}, step {t}");
             let (mut x, mut y) = (vec![0.0; width], vec![0.0; width]);
-            batch.envs()[i].write_features(&mut x);
+            batch.with_env(i, |e| e.write_features(&mut x));
             env.write_features(&mut y);
             assert_eq!(x, y, "env {i}, step {t}");
             assert_eq!(
@@ -407,7 +407,7 @@ fn a_picture_of_an_env_shows_the_pitch_both_teams_and_the_ball() {
         Episode::Game,
         100,
     ));
-    let env = Env::new(spec, 1).unwrap();
+    let mut env = Env::new(spec, 1).unwrap();
     let mut canvas = Canvas::new(320, 240).unwrap();
     env.draw(&mut canvas);
     let rgb = canvas.rgb();
@@ -570,4 +570,30 @@ fn options_in_names_are_checked_and_name_the_option_at_fault() {
     assert_eq!(ok.config.blue.kind, TeamKind::Scripted);
     assert_eq!(ok.config.blue.external, 1);
     assert_eq!(ok.agent_names(), ["blue_0"]);
+}
+
+#[test]
+fn the_feature_width_is_the_count_of_the_feature_names() {
+    for own in 1..=11 {
+        for other in [1, own, 11] {
+            let mut c = common::config(own, TeamKind::External, TeamKind::Scripted, 10, 1);
+            c.yellow.size = other;
+            let spec = EnvSpec::new(
+                c,
+                Team::Blue,
+                own,
+                ActionSpace::Aspl,
+                ObsMode::Features,
+                Episode::Game,
+                PerTeam::new(None, None),
+                false,
+            )
+            .unwrap();
+            assert_eq!(
+                spec.obs_width(),
+                spec.feature_names().len(),
+                "{own} v {other}"
+            );
+        }
+    }
 }

@@ -8,8 +8,13 @@ PATH or in the workspace.
 
 from __future__ import annotations
 
-import argparse
 import os
+
+# numpy's BLAS threads would compete with the env workers for the cores (the API calls no
+# BLAS routine); set before numpy is imported.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import argparse
 import pathlib
 import shutil
 import subprocess
@@ -30,7 +35,12 @@ def _actions(vec) -> np.ndarray:
 
 def measure(num_envs: int, threads: int, steps: int, team_size: int, python: bool) -> float:
     """Env-steps per second of `num_envs` matches (all robots of blue controlled, against
-    scripted) over `steps` steps of each, through `VecEnv.step` or in Rust alone."""
+    scripted) over `steps` steps of each, through `VecEnv.step` or in Rust alone: the best
+    of 3 runs (this machine's speed drifts)."""
+    return max(_measure(num_envs, threads, steps, team_size, python) for _ in range(3))
+
+
+def _measure(num_envs: int, threads: int, steps: int, team_size: int, python: bool) -> float:
     vec = aspl_soccer.VecEnv(
         num_envs, threads=threads, team_size=team_size, agents=team_size, opponent="scripted",
         game_cycles=3000,
@@ -47,7 +57,12 @@ def measure(num_envs: int, threads: int, steps: int, team_size: int, python: boo
 
 
 def measure_single(steps: int, team_size: int) -> float:
-    """Env-steps per second of one Gymnasium env (`SoccerEnv`, one robot controlled)."""
+    """Env-steps per second of one Gymnasium env (`SoccerEnv`, one robot controlled), the
+    best of 3 runs."""
+    return max(_measure_single(steps, team_size) for _ in range(3))
+
+
+def _measure_single(steps: int, team_size: int) -> float:
     import gymnasium as gym
 
     env = gym.make("aspl_soccer/Soccer-v0", team_size=team_size, opponent="scripted")
@@ -71,7 +86,7 @@ def native_cli(team_size: int) -> str | None:
         return None
     out = subprocess.run(
         [exe, "bench", "--sizes", str(team_size), "--games", "1", "--cycles", "3000",
-         "--repeats", "1"],
+         "--repeats", "3"],
         capture_output=True, text=True, check=False,
     )
     return f"{exe}:\n{out.stdout.strip()}" if out.returncode == 0 else None
@@ -81,6 +96,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--steps", type=int, default=3000, help="steps of each env per measurement")
     p.add_argument("--team-size", type=int, default=5)
+    p.add_argument("--no-cli", action="store_true", help="skip the command line's bench")
     args = p.parse_args()
     n = args.team_size
     print(f"aspl_soccer {aspl_soccer.__version__}: {n} v {n}, blue's {n} robots controlled "
@@ -93,7 +109,7 @@ def main():
             py = measure(envs, threads, steps, n, python=True)
             rs = measure(envs, threads, steps, n, python=False)
             print(f"{envs:>5} {threads:>7} {py:>10.0f} {rs:>11.0f} {py / rs:>6.0%}")
-    cli = native_cli(n)
+    cli = None if args.no_cli else native_cli(n)
     if cli:
         print("the command line's bench (a learning ASPL team against pure Q, one thread):")
         print(cli)

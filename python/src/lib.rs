@@ -82,7 +82,7 @@ impl Batch {
     /// Matches in the batch.
     #[getter]
     fn num_envs(&self) -> usize {
-        self.inner.envs().len()
+        self.inner.len()
     }
 
     /// Controlled robots per match.
@@ -198,29 +198,31 @@ impl Batch {
     #[pyo3(signature = (i, seed=None))]
     fn reset_one(&mut self, i: usize, seed: Option<u64>) -> PyResult<()> {
         self.check(i)?;
-        self.inner.env_mut(i).reset(seed).map_err(value_error)
+        self.inner
+            .with_env(i, |e| e.reset(seed))
+            .map_err(value_error)
     }
 
     /// The agents' observations: float32 (envs, agents, features) or int64 (envs, agents)
     /// table rows.
     fn obs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let spec = self.inner.spec();
-        let (n, agents) = (self.inner.envs().len(), spec.agents);
+        let (n, agents) = (self.inner.len(), spec.agents);
         Ok(match spec.observation {
             ObsMode::Features => {
                 let w = spec.obs_width();
                 let mut out = vec![0.0f32; n * agents * w];
-                for (env, o) in self.inner.envs().iter().zip(out.chunks_mut(agents * w)) {
-                    env.write_features(o);
-                }
+                self.inner.each_env(|i, env| {
+                    env.write_features(&mut out[i * agents * w..(i + 1) * agents * w]);
+                });
                 let a = Array3::from_shape_vec((n, agents, w), out).expect("the shape");
                 a.into_pyarray(py).into_any()
             }
             ObsMode::StateIndex => {
                 let mut out = vec![0i64; n * agents];
-                for (env, o) in self.inner.envs().iter().zip(out.chunks_mut(agents)) {
-                    env.write_state_index(o);
-                }
+                self.inner.each_env(|i, env| {
+                    env.write_state_index(&mut out[i * agents..(i + 1) * agents]);
+                });
                 let a = Array2::from_shape_vec((n, agents), out).expect("the shape");
                 a.into_pyarray(py).into_any()
             }
@@ -230,13 +232,10 @@ impl Batch {
     /// The level the rule ε gives each agent now: int64 (envs, agents).
     fn levels<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
         let agents = self.inner.spec().agents;
-        let out: Vec<i64> = self
-            .inner
-            .envs()
-            .iter()
-            .flat_map(|e| e.levels().map(|l| l.index() as i64))
-            .collect();
-        Array2::from_shape_vec((self.inner.envs().len(), agents), out)
+        let mut out = Vec::with_capacity(self.inner.len() * agents);
+        self.inner
+            .each_env(|_, e| out.extend(e.levels().map(|l| l.index() as i64)));
+        Array2::from_shape_vec((self.inner.len(), agents), out)
             .expect("the shape")
             .into_pyarray(py)
             .into_any()
@@ -246,7 +245,7 @@ impl Batch {
     fn state<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
         self.check(i)?;
         let mut out = vec![0.0f32; self.inner.spec().state_names().len()];
-        self.inner.envs()[i].write_state(&mut out);
+        self.inner.with_env(i, |e| e.write_state(&mut out));
         Ok(out.into_pyarray(py).into_any())
     }
 
@@ -254,7 +253,7 @@ impl Batch {
     /// cycle.
     fn clock(&mut self, i: usize) -> PyResult<(u32, u32, u32, u32)> {
         self.check(i)?;
-        let c = self.inner.env_mut(i).session().clock();
+        let c = self.inner.with_env(i, |e| e.session().clock());
         Ok((c.score.0[0], c.score.0[1], c.game, c.cycle))
     }
 
@@ -270,7 +269,7 @@ impl Batch {
         py: Python<'py>,
         actions: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let n = self.inner.envs().len();
+        let n = self.inner.len();
         let spec = self.inner.spec();
         let want = [n, spec.agents, spec.action_space.width()];
         let features = spec.observation == ObsMode::Features;
@@ -371,7 +370,7 @@ impl Batch {
         actions: &Bound<'_, PyAny>,
         count: usize,
     ) -> PyResult<()> {
-        let n = self.inner.envs().len();
+        let n = self.inner.len();
         let spec = self.inner.spec();
         // The same outputs as `step` writes, so the comparison is like with like.
         let mut feats = vec![0.0f32; n * spec.agents * spec.obs_width()];
@@ -435,7 +434,7 @@ impl Batch {
             self.canvas = Some(Canvas::new(width, height).map_err(|e| value_error(e.to_string()))?);
         }
         let canvas = self.canvas.as_mut().expect("made above");
-        self.inner.envs()[i].draw(canvas);
+        self.inner.with_env(i, |e| e.draw(canvas));
         let rgb = canvas.rgb();
         Ok(
             Array3::from_shape_vec((height as usize, width as usize, 3), rgb)
@@ -448,7 +447,7 @@ impl Batch {
 
 impl Batch {
     fn check(&self, i: usize) -> PyResult<()> {
-        let n = self.inner.envs().len();
+        let n = self.inner.len();
         if i >= n {
             return Err(PyIndexError::new_err(format!(
                 "match {i} of a batch of {n}"

@@ -665,11 +665,14 @@ pub struct Observation {
     pub level_state: u32,
 }
 
-/// Every robot's [`Observation`] and the ball, at the start of the next decision cycle.
+/// The [`Observation`]s of the robots asked for, and every body, at the start of the next
+/// decision cycle.
 #[derive(Clone, Debug)]
 pub struct Observations {
-    /// Every robot, in canonical order (Blue first, by number).
+    /// The robots asked for, in canonical order (Blue first, by number).
     pub robots: Vec<Observation>,
+    /// Every robot's body, in canonical order.
+    pub bodies: Vec<(RobotId, Body)>,
     /// The ball.
     pub ball: Body,
 }
@@ -730,11 +733,12 @@ impl Session {
         Ok(())
     }
 
-    /// What every robot will see when the next decision cycle begins: the current bodies,
-    /// or the kick-off positions when the next step kicks off (a new game, after a goal),
-    /// through the same perception, potentials, rule ε and state encoding as the decision
-    /// step itself. Meant for cycle boundaries, where an external robot decides.
-    pub fn observe(&mut self) -> Observations {
+    /// What the robots `which` accepts will see when the next decision cycle begins: the
+    /// current bodies, or the kick-off positions when the next step kicks off (a new game,
+    /// after a goal), through the same perception, potentials, rule ε and state encoding as
+    /// the decision step itself; and every body. Meant for cycle boundaries, where an
+    /// external robot decides.
+    pub fn observe(&mut self, which: impl Fn(RobotId) -> bool) -> Observations {
         let world = &mut self.world;
         let mut bodies = world.query::<(&Robot, &Transform, &Velocity)>();
         let mut robots: Vec<(Robot, Body)> = bodies
@@ -786,8 +790,9 @@ impl Session {
         }
         let snapshot: Vec<(RobotId, Vec2)> = robots.iter().map(|(r, b)| (r.id, b.pos)).collect();
         let range2 = config.view_range_m.map(|r| r * r);
-        let robots = robots
+        let observed = robots
             .iter()
+            .filter(|(robot, _)| which(robot.id))
             .map(|(robot, body)| {
                 let mut view = LocalView::default();
                 perceive(
@@ -824,7 +829,11 @@ impl Session {
                 }
             })
             .collect();
-        Observations { robots, ball }
+        Observations {
+            robots: observed,
+            bodies: robots.iter().map(|(r, b)| (r.id, *b)).collect(),
+            ball,
+        }
     }
 }
 
