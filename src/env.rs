@@ -234,9 +234,6 @@ impl EnvSpec {
             ));
         }
         t.external = agents;
-        if observation == ObsMode::StateIndex && action_space == ActionSpace::Raw {
-            // Allowed: the state index does not depend on the action space but for aspl.
-        }
         config.validate().map_err(|e| e.to_string())?;
         Ok(EnvSpec {
             config,

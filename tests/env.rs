@@ -436,118 +436,48 @@ fn options_in_names_are_checked_and_name_the_option_at_fault() {
     )
     .unwrap();
     std::fs::write(&small, p.to_json(&c.state)).unwrap();
+    // The default options but what `f` changes.
+    let with = |f: &dyn Fn(&mut EnvOptions)| {
+        let mut o = EnvOptions::default();
+        f(&mut o);
+        o
+    };
     let cases: Vec<(EnvOptions, &str)> = vec![
+        (with(&|o| o.team_size = 0), "team_size = 0"),
+        (with(&|o| o.team_size = 12), "team_size = 12"),
+        (with(&|o| o.control = "red".into()), "control = `red`"),
+        (with(&|o| o.agents = Some(6)), "agents = 6"),
+        (with(&|o| o.opponent = "chess".into()), "opponent = `chess`"),
+        (with(&|o| o.opponent = "human".into()), "opponent = `human`"),
         (
-            EnvOptions {
-                team_size: 0,
-                ..Default::default()
-            },
-            "team_size = 0",
-        ),
-        (
-            EnvOptions {
-                team_size: 12,
-                ..Default::default()
-            },
-            "team_size = 12",
-        ),
-        (
-            EnvOptions {
-                control: "red".into(),
-                ..Default::default()
-            },
-            "control = `red`",
-        ),
-        (
-            EnvOptions {
-                agents: Some(6),
-                ..Default::default()
-            },
-            "agents = 6",
-        ),
-        (
-            EnvOptions {
-                opponent: "chess".into(),
-                ..Default::default()
-            },
-            "opponent = `chess`",
-        ),
-        (
-            EnvOptions {
-                opponent: "human".into(),
-                ..Default::default()
-            },
-            "opponent = `human`",
-        ),
-        (
-            EnvOptions {
-                agents: Some(1),
-                teammates: "external".into(),
-                ..Default::default()
-            },
+            with(&|o| {
+                o.agents = Some(1);
+                o.teammates = "external".into();
+            }),
             "teammates = `external`",
         ),
+        (with(&|o| o.action_space = "box".into()), "action_space"),
+        (with(&|o| o.observation = "pixels".into()), "observation"),
+        (with(&|o| o.episode = "season".into()), "episode"),
         (
-            EnvOptions {
-                action_space: "box".into(),
-                ..Default::default()
-            },
-            "action_space",
-        ),
-        (
-            EnvOptions {
-                observation: "pixels".into(),
-                ..Default::default()
-            },
-            "observation",
-        ),
-        (
-            EnvOptions {
-                episode: "season".into(),
-                ..Default::default()
-            },
-            "episode",
-        ),
-        (
-            EnvOptions {
-                opponent: dir.path().join("none.json").display().to_string(),
-                ..Default::default()
-            },
+            with(&|o| o.opponent = dir.path().join("none.json").display().to_string()),
             "opponent",
         ),
         (
-            EnvOptions {
-                opponent: foreign.display().to_string(),
-                ..Default::default()
-            },
+            with(&|o| o.opponent = foreign.display().to_string()),
             "opponent",
         ),
         (
-            EnvOptions {
-                opponent: truncated.display().to_string(),
-                ..Default::default()
-            },
+            with(&|o| o.opponent = truncated.display().to_string()),
             "opponent",
         ),
         (
-            EnvOptions {
-                opponent: small.display().to_string(),
-                ..Default::default()
-            },
+            with(&|o| o.opponent = small.display().to_string()),
             "opponent",
         ),
+        (with(&|o| o.game_cycles = Some(0)), "cycles_per_game"),
         (
-            EnvOptions {
-                game_cycles: Some(0),
-                ..Default::default()
-            },
-            "cycles_per_game",
-        ),
-        (
-            EnvOptions {
-                config: Some(dir.path().join("missing.ron")),
-                ..Default::default()
-            },
+            with(&|o| o.config = Some(dir.path().join("missing.ron"))),
             "config",
         ),
     ];
