@@ -31,17 +31,27 @@ __all__ = [
 gymnasium.register(id="aspl_soccer/Soccer-v0", entry_point="aspl_soccer.envs:SoccerEnv")
 
 
+def _parallel_class():
+    try:
+        from aspl_soccer.parallel import ParallelSoccerEnv
+    except ModuleNotFoundError as e:
+        if e.name != "pettingzoo":
+            raise
+        raise ModuleNotFoundError(
+            "the PettingZoo environment needs pettingzoo: pip install pettingzoo "
+            "(or install this package as ./python[pettingzoo])",
+            name="pettingzoo",
+        ) from e
+    return ParallelSoccerEnv
+
+
 def parallel_env(**options):
     """A PettingZoo ``ParallelEnv`` of the match (see :class:`ParallelSoccerEnv`)."""
-    from aspl_soccer.parallel import ParallelSoccerEnv
-
-    return ParallelSoccerEnv(**options)
+    return _parallel_class()(**options)
 
 
 def __getattr__(name):
     # PettingZoo is optional: the class is imported when first asked for.
     if name == "ParallelSoccerEnv":
-        from aspl_soccer.parallel import ParallelSoccerEnv
-
-        return ParallelSoccerEnv
+        return _parallel_class()
     raise AttributeError(f"module 'aspl_soccer' has no attribute {name!r}")
