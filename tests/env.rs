@@ -38,6 +38,26 @@ fn spec(
     .unwrap()
 }
 
+/// A spec of `config` with `agents` robots of `control` external, `features`, game
+/// episodes, no policy files, nothing learning.
+fn spec_of(
+    config: aspl_soccer::logic::config::SimConfig,
+    control: Team,
+    agents: usize,
+    space: ActionSpace,
+) -> Result<EnvSpec, String> {
+    EnvSpec::new(
+        config,
+        control,
+        agents,
+        space,
+        ObsMode::Features,
+        Episode::Game,
+        PerTeam::new(None, None),
+        false,
+    )
+}
+
 /// A deterministic stream of actions for `n` numbers below the bounds of `space`.
 fn actions(space: ActionSpace, agents: usize, t: u64) -> (Vec<i64>, Vec<f32>) {
     let w = space.width();
@@ -238,15 +258,11 @@ fn bad_actions_are_refused_by_name_and_change_nothing() {
         .unwrap_err();
     assert!(err.contains("not external"), "{err}");
 
-    let raw = EnvSpec::new(
+    let raw = spec_of(
         common::config(2, TeamKind::Aspl, TeamKind::Random, 100, 1),
         Team::Yellow,
         2,
         ActionSpace::Raw,
-        ObsMode::Features,
-        Episode::Game,
-        PerTeam::new(None, None),
-        false,
     )
     .unwrap();
     let env = Env::new(Arc::new(raw), 1).unwrap();
@@ -261,28 +277,20 @@ fn bad_actions_are_refused_by_name_and_change_nothing() {
         assert!(err.contains(says) && err.contains("yellow_1"), "{err}");
     }
     for (agents, says) in [(0, "agents = 0"), (3, "agents = 3")] {
-        let err = EnvSpec::new(
+        let err = spec_of(
             common::config(2, TeamKind::Aspl, TeamKind::Random, 100, 1),
             Team::Blue,
             agents,
             ActionSpace::Aspl,
-            ObsMode::Features,
-            Episode::Game,
-            PerTeam::new(None, None),
-            false,
         )
         .unwrap_err();
         assert!(err.contains(says), "{err}");
     }
-    let err = EnvSpec::new(
+    let err = spec_of(
         common::config(3, TeamKind::External, TeamKind::Random, 100, 1),
         Team::Blue,
         2,
         ActionSpace::Aspl,
-        ObsMode::Features,
-        Episode::Game,
-        PerTeam::new(None, None),
-        false,
     )
     .unwrap_err();
     assert!(err.contains("teammates of kind `external`"), "{err}");
@@ -357,24 +365,10 @@ fn a_batch_on_threads_equals_its_envs_stepped_one_at_a_time() {
 #[test]
 fn raw_drives_in_the_teams_frame_and_features_are_mirrored_for_yellow() {
     for team in Team::BOTH {
-        let c = common::config(1, TeamKind::External, TeamKind::External, 100, 1);
-        let spec = EnvSpec::new(
-            {
-                let mut c = c;
-                // The other side stands still: it is external too, given nothing, so here
-                // a random team instead.
-                c.team_mut(team.opponent()).kind = TeamKind::Random;
-                c
-            },
-            team,
-            1,
-            ActionSpace::Raw,
-            ObsMode::Features,
-            Episode::Game,
-            PerTeam::new(None, None),
-            false,
-        )
-        .unwrap();
+        // The controlled side is external, the other plays at random.
+        let mut c = common::config(1, TeamKind::Random, TeamKind::Random, 100, 1);
+        c.team_mut(team).kind = TeamKind::External;
+        let spec = spec_of(c, team, 1, ActionSpace::Raw).unwrap();
         let names = spec.feature_names();
         let x = names.iter().position(|n| n == "x").unwrap();
         let goal_dx = names.iter().position(|n| n == "goal_dx").unwrap();
@@ -508,17 +502,7 @@ fn the_feature_width_is_the_count_of_the_feature_names() {
         for other in [1, own, 11] {
             let mut c = common::config(own, TeamKind::External, TeamKind::Scripted, 10, 1);
             c.yellow.size = other;
-            let spec = EnvSpec::new(
-                c,
-                Team::Blue,
-                own,
-                ActionSpace::Aspl,
-                ObsMode::Features,
-                Episode::Game,
-                PerTeam::new(None, None),
-                false,
-            )
-            .unwrap();
+            let spec = spec_of(c, Team::Blue, own, ActionSpace::Aspl).unwrap();
             assert_eq!(
                 spec.obs_width(),
                 spec.feature_names().len(),
