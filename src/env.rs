@@ -539,23 +539,19 @@ impl Env {
 
     /// Plays one decision cycle with `actions` (from [`Env::parse`]).
     pub fn step(&mut self, actions: &[ExternalAction]) -> StepOut {
-        let ids = self.spec.agent_ids();
-        for (id, a) in ids.iter().zip(actions) {
-            self.session
-                .act(*id, *a)
-                .expect("parsed actions of external robots");
-        }
+        let orders: Vec<_> = self
+            .spec
+            .agent_ids()
+            .into_iter()
+            .zip(actions.iter().copied())
+            .collect();
+        self.session
+            .act(&orders)
+            .expect("parsed actions of external robots");
         let team = self.spec.control;
         let before_game = self.session.clock().game;
         let before = self.session.game_stats().teams.clone();
-        let mut goal = None;
-        self.session.run_cycle(|v| {
-            if let Some(end) = v.trial_end
-                && end.scorer.is_some()
-            {
-                goal = end.scorer;
-            }
-        });
+        self.session.run_cycle();
         let clock = self.session.clock();
         let now = self.session.game_stats().teams.clone();
         // Counters since the step began, across a game's end.
@@ -572,8 +568,10 @@ impl Env {
         let (own, opp) = (delta(team), delta(team.opponent()));
         let game_end = clock.cycle >= self.spec.config.cycles_per_game;
         let reward = own.goals as f32 - opp.goals as f32;
+        // A goal ends the trial (at most one per cycle: the kick-off follows it).
+        let goal = own.goals + opp.goals > 0;
         let (terminated, truncated) = match self.spec.episode {
-            Episode::Trial => (goal.is_some(), game_end && goal.is_none()),
+            Episode::Trial => (goal, game_end && !goal),
             Episode::Game => (false, game_end),
         };
         self.ended = terminated || truncated;

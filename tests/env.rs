@@ -241,7 +241,6 @@ fn bad_actions_are_refused_by_name_and_change_nothing() {
         .step(Actions::Continuous(&[0.0; 4]), only(&mut steps))
         .unwrap_err();
     assert!(err.contains("integer"), "{err}");
-    assert_eq!(batch.spec().agents, 1);
     let clock = |b: &Batch| b.with_env(0, |e| e.session().clock());
     assert_eq!(clock(&batch).cycle, 0, "nothing stepped");
     batch
@@ -254,7 +253,7 @@ fn bad_actions_are_refused_by_name_and_change_nothing() {
         number: 2,
     };
     let err = batch
-        .with_env(0, |e| e.session().act(id, ExternalAction::Subspace(0)))
+        .with_env(0, |e| e.session().act(&[(id, ExternalAction::Subspace(0))]))
         .unwrap_err();
     assert!(err.contains("not external"), "{err}");
 

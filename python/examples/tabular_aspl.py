@@ -29,6 +29,21 @@ import aspl_soccer
 NEUTRAL = 2 * 5 + 3
 
 
+def matches(num_envs: int, team_size: int, threads: int, **options) -> aspl_soccer.VecEnv:
+    """`num_envs` matches of `team_size` a side, all of blue's robots learning here
+    (`aspl` actions, `state_index` observations), against `scripted`."""
+    return aspl_soccer.VecEnv(
+        num_envs,
+        threads=threads,
+        team_size=team_size,
+        agents=team_size,
+        opponent="scripted",
+        action_space="aspl",
+        observation="state_index",
+        **options,
+    )
+
+
 def fresh_table(rows: int) -> tuple[np.ndarray, np.ndarray]:
     """Q-values and visit counts, all 0."""
     return np.zeros((rows, 25)), np.zeros((rows, 25), dtype=np.int64)
@@ -74,17 +89,7 @@ def train(
     """Trains `q` in place over `steps` steps of `num_envs` matches. A robot's choice
     stands while its row (state and level) lasts, up to `hold` cycles, so that a choice
     lasts long enough to matter (the simulator's own `learning.hold_cycles`)."""
-    env = aspl_soccer.VecEnv(
-        num_envs,
-        threads=threads,
-        team_size=team_size,
-        agents=team_size,
-        opponent="scripted",
-        action_space="aspl",
-        observation="state_index",
-        episode="trial",
-        game_cycles=game_cycles,
-    )
+    env = matches(num_envs, team_size, threads, episode="trial", game_cycles=game_cycles)
     rng = np.random.default_rng(seed)
     obs, _ = env.reset(seed=seed)
     obs = index(obs, state)
@@ -130,17 +135,8 @@ def evaluate(
     q, n, games: int = 8, team_size: int = 1, cycles: int = 600, seed: int = 10**6, state="level"
 ):
     """Frozen greedy goal difference per game against `scripted`, on seeds of its own."""
-    env = aspl_soccer.VecEnv(
-        games,
-        threads=2,
-        team_size=team_size,
-        agents=team_size,
-        opponent="scripted",
-        action_space="aspl",
-        observation="state_index",
-        episode="game",
-        game_cycles=cycles,
-        autoreset_mode="disabled",
+    env = matches(
+        games, team_size, 2, episode="game", game_cycles=cycles, autoreset_mode="disabled"
     )
     obs, _ = env.reset(seed=seed)
     diff = 0
@@ -161,14 +157,7 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--eval-games", type=int, default=16)
     args = p.parse_args()
-    probe = aspl_soccer.VecEnv(
-        1,
-        team_size=args.team_size,
-        agents=args.team_size,
-        action_space="aspl",
-        observation="state_index",
-        opponent="scripted",
-    )
+    probe = matches(1, args.team_size, 1)
     rows = 8 if args.state == "level" else probe.core.state_count
     q, n = fresh_table(rows)
     kw = dict(games=args.eval_games, team_size=args.team_size, state=args.state)
@@ -183,9 +172,10 @@ def main():
             f"after {(k + 1) * chunk:>9} steps ({time.time() - t0:5.1f} s): "
             f"{evaluate(q, n, **kw):+.2f} goals per game"
         )
-    print("greedy choice per level (offset, force):")
-    for level, a in zip(probe.core.level_names, greedy(q, n, np.arange(8) if rows == 8 else [])):
-        print(f"  {level:<15} {divmod(int(a), 5)}")
+    if args.state == "level":
+        print("greedy choice per level (offset, force):")
+        for level, a in zip(probe.core.level_names, greedy(q, n, np.arange(8))):
+            print(f"  {level:<15} {divmod(int(a), 5)}")
 
 
 if __name__ == "__main__":

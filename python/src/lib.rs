@@ -280,38 +280,7 @@ impl Batch {
         let mut rows = vec![0i64; if features { 0 } else { n * agents }];
         let mut levels = vec![0i64; n * agents];
         let mut finals = vec![f32::NAN; if same_step { n * agents * obs_width } else { 0 }];
-        let shape_err = |got: &[usize]| {
-            value_error(format!(
-                "actions have shape {got:?}; expected {want:?} (envs, agents, numbers per action)"
-            ))
-        };
-        let ints;
-        let floats;
-        let acts = if let Ok(a) = actions.cast::<PyArrayDyn<i64>>() {
-            let a: PyReadonlyArrayDyn<i64> = a.readonly();
-            if a.shape() != want {
-                return Err(shape_err(a.shape()));
-            }
-            ints = a
-                .as_slice()
-                .map_err(|e| value_error(e.to_string()))?
-                .to_vec();
-            Actions::Discrete(&ints)
-        } else if let Ok(a) = actions.cast::<PyArrayDyn<f32>>() {
-            let a: PyReadonlyArrayDyn<f32> = a.readonly();
-            if a.shape() != want {
-                return Err(shape_err(a.shape()));
-            }
-            floats = a
-                .as_slice()
-                .map_err(|e| value_error(e.to_string()))?
-                .to_vec();
-            Actions::Continuous(&floats)
-        } else {
-            return Err(value_error(
-                "actions must be a numpy array of int64 (discrete spaces) or float32 (raw)".into(),
-            ));
-        };
+        let acts = read_actions(actions, want)?;
         let out = BatchOut {
             steps: &mut steps,
             features: features.then_some(&mut feats[..]),
@@ -320,7 +289,8 @@ impl Batch {
             final_features: same_step.then_some(&mut finals[..]),
         };
         let inner = &mut self.inner;
-        py.detach(|| inner.step(acts, out)).map_err(value_error)?;
+        py.detach(|| inner.step(acts.view(), out))
+            .map_err(value_error)?;
         let obs = if features {
             Array3::from_shape_vec((n, agents, obs_width), feats)
                 .expect("the shape")
@@ -372,49 +342,34 @@ impl Batch {
     ) -> PyResult<()> {
         let n = self.inner.len();
         let spec = self.inner.spec();
+        let acts = read_actions(actions, [n, spec.agents, spec.action_space.width()])?;
         // The same outputs as `step` writes, so the comparison is like with like.
-        let mut feats = vec![0.0f32; n * spec.agents * spec.obs_width()];
+        let features = spec.observation == ObsMode::Features;
+        let mut feats = vec![
+            0.0f32;
+            if features {
+                n * spec.agents * spec.obs_width()
+            } else {
+                0
+            }
+        ];
+        let mut rows = vec![0i64; if features { 0 } else { n * spec.agents }];
         let mut levels = vec![0i64; n * spec.agents];
         let mut steps = vec![StepOut::default(); n];
         let inner = &mut self.inner;
-        let mut run = |acts: Actions<'_>| {
+        let run = || {
             (0..count).try_for_each(|_| {
                 let out = BatchOut {
                     steps: &mut steps,
-                    features: Some(&mut feats),
+                    features: features.then_some(&mut feats[..]),
+                    rows: (!features).then_some(&mut rows[..]),
                     levels: Some(&mut levels),
-                    ..BatchOut::default()
+                    final_features: None,
                 };
-                inner.step(acts, out)
+                inner.step(acts.view(), out)
             })
         };
-        let data = |a: &Bound<'_, PyAny>| -> PyResult<Option<Vec<i64>>> {
-            match a.cast::<PyArrayDyn<i64>>() {
-                Ok(a) => Ok(Some(
-                    a.readonly()
-                        .as_slice()
-                        .map_err(|e| value_error(e.to_string()))?
-                        .to_vec(),
-                )),
-                Err(_) => Ok(None),
-            }
-        };
-        if let Some(ints) = data(actions)? {
-            py.detach(|| run(Actions::Discrete(&ints)))
-                .map_err(value_error)
-        } else if let Ok(a) = actions.cast::<PyArrayDyn<f32>>() {
-            let floats = a
-                .readonly()
-                .as_slice()
-                .map_err(|e| value_error(e.to_string()))?
-                .to_vec();
-            py.detach(|| run(Actions::Continuous(&floats)))
-                .map_err(value_error)
-        } else {
-            Err(value_error(
-                "actions must be a numpy array of int64 or float32".into(),
-            ))
-        }
+        py.detach(run).map_err(value_error)
     }
 
     /// A picture of match `i`: uint8 (height, width, 3), drawn on the CPU.
@@ -442,6 +397,50 @@ impl Batch {
                 .into_pyarray(py)
                 .into_any(),
         )
+    }
+}
+
+/// A step's actions, read from a numpy array of the shape `want`.
+enum OwnedActions {
+    Ints(Vec<i64>),
+    Floats(Vec<f32>),
+}
+
+impl OwnedActions {
+    fn view(&self) -> Actions<'_> {
+        match self {
+            OwnedActions::Ints(a) => Actions::Discrete(a),
+            OwnedActions::Floats(a) => Actions::Continuous(a),
+        }
+    }
+}
+
+/// Reads `actions`: int64 (the discrete spaces) or float32 (`raw`), of shape `want`
+/// (envs, agents, numbers per action).
+fn read_actions(actions: &Bound<'_, PyAny>, want: [usize; 3]) -> PyResult<OwnedActions> {
+    fn read<T: numpy::Element + Copy>(
+        a: &Bound<'_, PyArrayDyn<T>>,
+        want: [usize; 3],
+    ) -> PyResult<Vec<T>> {
+        let a: PyReadonlyArrayDyn<T> = a.readonly();
+        if a.shape() != want {
+            return Err(value_error(format!(
+                "actions have shape {:?}; expected {want:?} (envs, agents, numbers per action)",
+                a.shape()
+            )));
+        }
+        Ok(a.as_slice()
+            .map_err(|e| value_error(e.to_string()))?
+            .to_vec())
+    }
+    if let Ok(a) = actions.cast::<PyArrayDyn<i64>>() {
+        Ok(OwnedActions::Ints(read(a, want)?))
+    } else if let Ok(a) = actions.cast::<PyArrayDyn<f32>>() {
+        Ok(OwnedActions::Floats(read(a, want)?))
+    } else {
+        Err(value_error(
+            "actions must be a numpy array of int64 (discrete spaces) or float32 (raw)".into(),
+        ))
     }
 }
 

@@ -224,7 +224,6 @@ def test_vec_env_equals_the_same_seeds_stepped_one_at_a_time():
     ended = np.zeros(n, dtype=bool)
     resets = 0
     for t in range(steps):
-        acts = np.stack([s.action_space.sample() for s in singles])
         acts = np.stack([rng.integers(0, [8, 5, 5]) for _ in range(n)])
         obs, rew, term, trunc, info = vec.step(acts[:, None, :])
         for i, s in enumerate(singles):

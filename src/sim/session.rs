@@ -678,9 +678,9 @@ pub struct Observations {
 }
 
 impl Session {
-    /// Steps to the next decision-cycle boundary (a whole cycle from one), showing each step
-    /// to `on_step`. Returns the steps run.
-    pub fn run_cycle(&mut self, on_step: impl FnMut(&StepView)) -> u32 {
+    /// Steps to the next decision-cycle boundary (a whole cycle from one). Returns the steps
+    /// run.
+    pub fn run_cycle(&mut self) -> u32 {
         let per_cycle = u64::from(self.config().steps_per_cycle);
         let world = self.world();
         let s = world.resource::<MatchState>();
@@ -690,43 +690,49 @@ impl Session {
         } else {
             per_cycle - s.step % per_cycle
         };
-        self.step_until(Some(left as u32), None, on_step)
+        self.run_steps(left as u32)
     }
 
-    /// Tells external robot `id` what to do from the next decision cycle on (until told
-    /// otherwise). Refuses a robot that is not external and an action out of range.
-    pub fn act(&mut self, id: RobotId, action: ExternalAction) -> Result<(), String> {
+    /// Tells external robots what to do from the next decision cycle on (until told
+    /// otherwise), all or none: a robot that is not external or an action out of range
+    /// refuses the whole list.
+    pub fn act(&mut self, actions: &[(RobotId, ExternalAction)]) -> Result<(), String> {
         let config = self.config();
-        if usize::from(id.number) == 0 || usize::from(id.number) > config.team(id.team).size {
-            return Err(format!(
-                "there is no robot {} {}",
-                id.team.name(),
-                id.number
-            ));
-        }
-        if !config.is_external(id) {
-            return Err(format!(
-                "robot {} {} is not external (its team plays `{}`)",
-                id.team.name(),
-                id.number,
-                config.team(id.team).kind
-            ));
-        }
-        match action {
-            ExternalAction::Subspace(a) | ExternalAction::Level(_, a) if a >= SUBSPACE => {
+        for &(id, action) in actions {
+            if id.number == 0 || usize::from(id.number) > config.team(id.team).size {
                 return Err(format!(
-                    "action index {a} is out of range: a subspace has {SUBSPACE} actions (d · 5 + f)"
+                    "there is no robot {} {}",
+                    id.team.name(),
+                    id.number
                 ));
             }
-            ExternalAction::Raw { drive, kick } if !(drive.is_finite() && kick.is_finite()) => {
-                return Err("a raw action must be finite".into());
+            if !config.is_external(id) {
+                return Err(format!(
+                    "robot {} {} is not external (its team plays `{}`)",
+                    id.team.name(),
+                    id.number,
+                    config.team(id.team).kind
+                ));
             }
-            _ => {}
+            match action {
+                ExternalAction::Subspace(a) | ExternalAction::Level(_, a) if a >= SUBSPACE => {
+                    return Err(format!(
+                        "action index {a} is out of range: a subspace has {SUBSPACE} actions (d · 5 + f)"
+                    ));
+                }
+                ExternalAction::Raw { drive, kick } if !(drive.is_finite() && kick.is_finite()) => {
+                    return Err("a raw action must be finite".into());
+                }
+                _ => {}
+            }
         }
+        // One pass over the robots for the whole list (this runs every cycle of an env).
         let world = self.world_mut();
         let mut q = world.query::<(&Robot, &mut ExternalCommand)>();
         for (robot, mut cmd) in q.iter_mut(world) {
-            if robot.id == id && cmd.0 != Some(action) {
+            if let Some(&(_, action)) = actions.iter().find(|(id, _)| *id == robot.id)
+                && cmd.0 != Some(action)
+            {
                 cmd.0 = Some(action);
             }
         }
