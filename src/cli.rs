@@ -84,6 +84,53 @@ fn run_app(a: AppArgs) -> Result<()> {
     Ok(())
 }
 
+#[cfg(feature = "gui")]
+fn run_replay(
+    file: PathBuf,
+    window: Option<(u32, u32)>,
+    frames: Option<u32>,
+    screenshot: Option<PathBuf>,
+) -> Result<()> {
+    // Read it before a window opens: a broken file is a message, not an empty window.
+    let replay = aspl_soccer::replay::Replay::load(&file)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+    #[cfg(target_os = "linux")]
+    if let Some(problem) = aspl_soccer::app::display_problem(
+        std::env::var_os("DISPLAY").as_deref(),
+        std::env::var_os("WAYLAND_DISPLAY").as_deref(),
+    ) {
+        anyhow::bail!(problem);
+    }
+    let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
+        team_size: None,
+        speed: None,
+        all_overlays: false,
+        frames,
+        screenshot,
+        size: window,
+        problems: Vec::new(),
+        replay: Some((file, replay)),
+    });
+    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
+    Ok(())
+}
+
+#[cfg(not(feature = "gui"))]
+fn run_replay(
+    file: PathBuf,
+    _: Option<(u32, u32)>,
+    _: Option<u32>,
+    _: Option<PathBuf>,
+) -> Result<()> {
+    aspl_soccer::replay::Replay::load(&file)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+    anyhow::bail!(
+        "this build has no desktop app (built without the `gui` feature); \
+         `aspl-soccer render {} --out game.gif` draws the replay without one",
+        file.display()
+    )
+}
+
 #[cfg(not(feature = "gui"))]
 fn run_app(_: AppArgs) -> Result<()> {
     anyhow::bail!(
@@ -125,6 +172,80 @@ enum Command {
     Merge(experiment::cli::MergeArgs),
     /// Write the report (CSV tables, plots, report.md) of a finished experiment folder.
     Report(experiment::cli::ReportArgs),
+    /// Draw a replay into a GIF or an MP4 (through ffmpeg) on the CPU: no GPU, no display.
+    Render(RenderArgs),
+    /// Watch a replay in the desktop app (play, pause, speed, scrub, step, jump to goals).
+    Replay {
+        /// The replay file (`.replay.gz`, from `--record`).
+        file: PathBuf,
+        /// Window size in logical pixels, WIDTHxHEIGHT.
+        #[arg(long, value_name = "WxH", value_parser = parse_size)]
+        window: Option<(u32, u32)>,
+        /// Quit after this many frames (with --screenshot: save it first).
+        #[arg(long)]
+        frames: Option<u32>,
+        /// Save a PNG screenshot of the window after --frames frames, then quit.
+        #[arg(long, value_name = "PNG")]
+        screenshot: Option<PathBuf>,
+    },
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    /// The replay file (`.replay.gz`, from `--record`).
+    replay: PathBuf,
+    /// The video to write: `.gif`, or `.mp4` (needs ffmpeg on PATH).
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Only the cycles around each goal: the 10 s before it and 1 s after.
+    #[arg(long)]
+    goals_only: bool,
+    /// The first cycle to draw (the game's cycle numbers, 10 per second).
+    #[arg(long, value_name = "C")]
+    from: Option<u32>,
+    /// The last cycle to draw (inclusive).
+    #[arg(long, value_name = "C")]
+    to: Option<u32>,
+    /// Frame size, WIDTHxHEIGHT pixels.
+    #[arg(long, value_name = "WxH", default_value = "480x360", value_parser = parse_video_size)]
+    size: (u32, u32),
+    /// Frames per second; 10 is real time (a frame per 100 ms cycle).
+    #[arg(long, default_value_t = 10)]
+    fps: u32,
+}
+
+fn parse_video_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once('x')
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
+    let parse = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|n| (16..=4096).contains(n))
+            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from 16 to 4096"))
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+fn render(a: RenderArgs) -> Result<()> {
+    let opts = aspl_soccer::video::RenderOptions {
+        out: a.out,
+        goals_only: a.goals_only,
+        from: a.from,
+        to: a.to,
+        size: a.size,
+        fps: a.fps,
+    };
+    let r = aspl_soccer::video::render(&a.replay, &opts)?;
+    println!(
+        "{} frames (cycles {} to {}) -> {} ({:.0} KB)",
+        r.frames,
+        r.cycles.0,
+        r.cycles.1,
+        opts.out.display(),
+        r.bytes as f64 / 1024.0
+    );
+    Ok(())
 }
 
 #[derive(Args)]
@@ -181,6 +302,11 @@ struct MatchArgs {
             "load_blue", "load_yellow", "force"]
     )]
     resume: Option<PathBuf>,
+    /// Record games as replays in OUT/replays/: all, goals (the 10 s before each goal),
+    /// every:N (games 0, N, 2N, … and the last) or last:N. Watch one with `aspl-soccer
+    /// replay FILE`, or make a video with `aspl-soccer render FILE`.
+    #[arg(long, value_name = "PLAN", default_value = "none")]
+    record: aspl_soccer::run::RecordPlan,
     #[command(flatten)]
     eval: experiment::cli::EvalArgs,
 }
@@ -225,6 +351,7 @@ fn match_options(a: MatchArgs, learn: bool) -> Result<RunOptions> {
         progress: !a.quiet,
         eval: a.eval.options(),
         checkpoint_every: a.checkpoint_every,
+        record: a.record,
         resume: if a.resume.is_some() {
             Resume::Adopt
         } else {
@@ -263,6 +390,13 @@ fn real_main() -> Result<()> {
         Command::Experiment(a) => a.run()?,
         Command::Merge(a) => a.run()?,
         Command::Report(a) => a.run()?,
+        Command::Render(a) => render(a)?,
+        Command::Replay {
+            file,
+            window,
+            frames,
+            screenshot,
+        } => run_replay(file, window, frames, screenshot)?,
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
         Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
         Command::Bench {

@@ -1192,12 +1192,7 @@ impl Env {
             })
             .collect();
         canvas.draw(&Frame {
-            pitch: PitchShape {
-                length_m: pitch.length_m,
-                width_m: pitch.width_m,
-                goal_width_m: pitch.goal_width_m,
-                goal_depth_m: pitch.goal_depth_m,
-            },
+            pitch: PitchShape::from(&pitch),
             robots: &marks,
             ball: ball.pos.into(),
             ball_radius_m: BALL_RADIUS_M,

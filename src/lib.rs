@@ -11,6 +11,8 @@
 //!   [`sim::metrics`]: what a match counts and a run reports.
 //! - [`env`]: the environments of the Python API (external robots stepped a decision cycle
 //!   at a time, batched on threads); [`raster`]: a CPU picture of a match (no GPU).
+//! - [`replay`]: the replay file (a recorded game, a frame per decision cycle); `video` (not
+//!   in the browser build): a replay drawn into a GIF or an MP4 on the CPU.
 //! - [`files`]: atomic writes, gzipped or plain text, the one policy loader.
 //! - `run` (not in the browser build): the trainer and evaluator that the command line
 //!   drives.
@@ -30,9 +32,12 @@ pub mod files;
 pub mod front;
 pub mod logic;
 pub mod raster;
+pub mod replay;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 pub mod sim;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod video;
 
 pub use logic::config::{SimConfig, TeamKind};
 pub use sim::{Session, SimPlugin, SimSystems};

@@ -1,7 +1,7 @@
 //! A CPU rasteriser of one top-down match frame into an RGB(A) byte buffer, on tiny-skia:
 //! the pitch to scale with its goal pockets and markings, the robots as rotated squares with a
 //! heading mark and an optional level ring, the ball and its trail. No GPU and no window; it
-//! depends on tiny-skia and std only.
+//! depends on tiny-skia and std only (and knows the crate's `Pitch` to take its shape).
 //!
 //! Coordinates are pitch metres, origin at the centre spot, +x towards the goal Blue attacks
 //! (drawn on the right), +y up. Image rows run downwards, so y is flipped.
@@ -42,6 +42,39 @@ const MARK_RGB: [u8; 3] = [26, 26, 26];
 /// The pitch markings: white at 85 % opacity (the view's `LINE_WHITE`).
 const LINE_RGBA: [u8; 4] = [255, 255, 255, 217];
 
+/// Every colour the rasteriser fills with, opaque (the markings as they land on the pitch):
+/// what a fixed palette (a GIF's) must hold exactly; edges blend between them.
+pub const FILL_RGB: [[u8; 3]; 16] = [
+    BACKGROUND_RGB,
+    PITCH_RGB,
+    GOAL_RGB,
+    MARK_RGB,
+    over(LINE_RGBA, PITCH_RGB),
+    BLUE_RGB,
+    YELLOW_RGB,
+    BALL_RGB,
+    LEVEL_RGB[0],
+    LEVEL_RGB[1],
+    LEVEL_RGB[2],
+    LEVEL_RGB[3],
+    LEVEL_RGB[4],
+    LEVEL_RGB[5],
+    LEVEL_RGB[6],
+    LEVEL_RGB[7],
+];
+
+/// `top` over an opaque `bottom`, rounded per channel.
+const fn over(top: [u8; 4], bottom: [u8; 3]) -> [u8; 3] {
+    let a = top[3] as u32;
+    let mut out = [0u8; 3];
+    let mut i = 0;
+    while i < 3 {
+        out[i] = ((top[i] as u32 * a + bottom[i] as u32 * (255 - a) + 127) / 255) as u8;
+        i += 1;
+    }
+    out
+}
+
 /// Space kept around the pitch and its goal pockets, in metres (as the view's camera).
 const MARGIN_M: f32 = 0.1;
 /// Space kept around the pitch and its goal pockets, in pixels, at the least.
@@ -77,6 +110,17 @@ pub enum Side {
     Blue,
     /// Drawn in [`YELLOW_RGB`].
     Yellow,
+}
+
+impl From<&crate::logic::pitch::Pitch> for PitchShape {
+    fn from(p: &crate::logic::pitch::Pitch) -> PitchShape {
+        PitchShape {
+            length_m: p.length_m,
+            width_m: p.width_m,
+            goal_width_m: p.goal_width_m,
+            goal_depth_m: p.goal_depth_m,
+        }
+    }
 }
 
 impl Side {

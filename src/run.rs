@@ -24,6 +24,7 @@ use crate::files::{
 use crate::logic::config::{ConfigError, SimConfig, TeamKind};
 use crate::logic::policy::TeamPolicy;
 use crate::logic::team::{PerTeam, Team};
+use crate::replay;
 pub use crate::sim::metrics::{
     CurveRow, DEFAULT_EVAL_SEED, EvalOptions, EvalRow, RunMode, Summary, TeamSummary, curve_row,
 };
@@ -109,6 +110,129 @@ pub struct RunOptions {
     pub checkpoint_every: u32,
     /// Whether to continue from a checkpoint in `out`.
     pub resume: Resume,
+    /// Which games to record as replays, into `out/replays/`.
+    pub record: RecordPlan,
+}
+
+/// The folder of a run's replays.
+pub const REPLAY_DIR: &str = "replays";
+/// Cycles a goal replay keeps before each goal (10 s), the goal's own included.
+pub const GOAL_CYCLES_BEFORE: u32 = 100;
+/// Cycles a goal replay keeps after each goal (1 s).
+pub const GOAL_CYCLES_AFTER: u32 = 10;
+
+/// Which games a run records (`--record`), each as `replays/game-NNNNNN.replay.gz`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RecordPlan {
+    /// None.
+    #[default]
+    Nothing,
+    /// Every game.
+    All,
+    /// Every game's goals: the 10 s before each goal and 1 s after
+    /// (`game-NNNNNN-goals.replay.gz`; a game without a goal writes nothing).
+    Goals,
+    /// Every N-th game: games 0, N, 2N, … (0-based) and the last.
+    Every(u32),
+    /// The last N games.
+    Last(u32),
+}
+
+impl RecordPlan {
+    /// Whether game `game` (0-based) of a run of `games` is recorded.
+    pub fn wants(self, game: u32, games: u32) -> bool {
+        match self {
+            RecordPlan::Nothing => false,
+            RecordPlan::All | RecordPlan::Goals => true,
+            RecordPlan::Every(n) => game.is_multiple_of(n.max(1)) || game + 1 == games,
+            RecordPlan::Last(n) => game + n >= games,
+        }
+    }
+}
+
+impl std::str::FromStr for RecordPlan {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<RecordPlan, String> {
+        let count = |v: &str| {
+            v.parse::<u32>().ok().filter(|&n| n >= 1).ok_or_else(|| {
+                format!("`{s}`: the count `{v}` is not a whole number of at least 1")
+            })
+        };
+        match s.split_once(':') {
+            None if s == "all" => Ok(RecordPlan::All),
+            None if s == "goals" => Ok(RecordPlan::Goals),
+            None if s == "none" => Ok(RecordPlan::Nothing),
+            Some(("every", n)) => Ok(RecordPlan::Every(count(n)?)),
+            Some(("last", n)) => Ok(RecordPlan::Last(count(n)?)),
+            _ => Err(format!(
+                "`{s}` is not a recording plan: all, goals, every:N, last:N or none"
+            )),
+        }
+    }
+}
+
+/// Writes game `game`'s replay (its frames as `session` recorded them) into `out/replays/`.
+fn save_replay(
+    opts: &RunOptions,
+    session: &Session,
+    game: u32,
+    frames: Vec<replay::Frame>,
+    started: &PerTeam<Option<u64>>,
+) -> Result<(), RunError> {
+    let c = &opts.config;
+    let report = session.log().last().expect("a game just ended");
+    let teams = PerTeam::from_fn(|t| replay::TeamInfo {
+        kind: c.team(t).kind,
+        size: c.team(t).size,
+        learning: session.learning(t),
+        policy: started[t].map(|games_trained| replay::Provenance {
+            source: opts.load[t]
+                .as_ref()
+                .map_or_else(|| "fresh".to_string(), |p| p.display().to_string()),
+            games_trained,
+        }),
+    });
+    let clock = session.clock();
+    let end = replay::End {
+        cycles: report.cycles,
+        score: clock.score.0.map(|g| g.min(u32::from(u16::MAX)) as u16),
+        trials: clock.trials,
+    };
+    let (kept, frames, name) = if opts.record == RecordPlan::Goals {
+        let windows = replay::goal_windows(&frames, GOAL_CYCLES_BEFORE, GOAL_CYCLES_AFTER);
+        if windows.is_empty() {
+            return Ok(());
+        }
+        let kept = windows
+            .into_iter()
+            .flat_map(|w| frames[w].to_vec())
+            .collect();
+        let k = replay::Kept::Goals {
+            before: GOAL_CYCLES_BEFORE,
+            after: GOAL_CYCLES_AFTER,
+        };
+        (
+            k,
+            kept,
+            format!("game-{game:06}-goals.{}", replay::EXTENSION),
+        )
+    } else {
+        (
+            replay::Kept::Game,
+            frames,
+            format!("game-{game:06}.{}", replay::EXTENSION),
+        )
+    };
+    let dir = opts.out.join(REPLAY_DIR);
+    fs::create_dir_all(&dir).map_err(FileError::of("cannot create", &dir))?;
+    let r = replay::Replay {
+        header: replay::Header::new(c, game, teams, kept),
+        frames,
+        end,
+    };
+    r.save(&dir.join(name))
+        .map_err(|e| RunError::Invalid(e.to_string()))
 }
 
 /// Continuing a run from the checkpoint in its folder.
@@ -338,7 +462,19 @@ fn play(
         eval_seconds += checkpoint(&session, 0, &mut eval_rows)?;
     }
     for g in first..opts.games {
+        let recording = opts.record.wants(g, opts.games);
+        let started = session
+            .policies()
+            .each_ref()
+            .map(|p| p.as_ref().map(|p| p.games_trained));
+        if recording {
+            session.start_recording();
+        }
         let report = session.play_game();
+        if recording {
+            let frames = session.stop_recording();
+            save_replay(opts, &session, g, frames, &started)?;
+        }
         for (acc, s) in totals.0.iter_mut().zip(report.stats.teams.iter()) {
             acc.add(s);
         }

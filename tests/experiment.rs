@@ -39,6 +39,7 @@ fn options(out: &Path, jobs: usize, shard: Option<Shard>) -> ExperimentOptions {
         jobs,
         shard,
         progress: false,
+        record: Default::default(),
     }
 }
 
@@ -382,6 +383,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         jobs: 2,
         shard: None,
         progress: false,
+        record: Default::default(),
     };
     let o = experiment(&opts).unwrap();
     assert_eq!(o.ran, 8, "2 arms × 2 sizes × 2 seeds");

@@ -87,6 +87,7 @@ fn an_experiment_resumes_inside_a_run(dir: &Path) {
         jobs: 1,
         shard: None,
         progress: false,
+        record: Default::default(),
     };
     experiment(&opts).unwrap();
     let r = m.runs()[0];

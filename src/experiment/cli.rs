@@ -57,6 +57,10 @@ pub struct ExperimentArgs {
     /// as the base config, into runs/NAME/ (repeatable). The report compares the arms.
     #[arg(long = "variant", value_name = "NAME=FILE")]
     pub variants: Vec<String>,
+    /// Record training games of every run as replays in its folder's replays/: all, goals
+    /// (the 10 s before each goal), every:N (games 0, N, 2N, … and the last) or last:N.
+    #[arg(long, value_name = "PLAN", default_value = "none")]
+    pub record: crate::run::RecordPlan,
     #[command(flatten)]
     pub eval: EvalArgs,
 }
@@ -176,6 +180,7 @@ impl ExperimentArgs {
             jobs,
             shard: self.shard,
             progress: !self.quiet,
+            record: self.record,
         })
     }
 

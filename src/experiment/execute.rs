@@ -162,6 +162,8 @@ pub struct ExperimentOptions {
     pub shard: Option<Shard>,
     /// Progress bars on stderr and a line per finished run.
     pub progress: bool,
+    /// Which training games each run records, into its folder's `replays/`.
+    pub record: crate::run::RecordPlan,
 }
 
 /// What `experiment` did.
@@ -308,10 +310,16 @@ fn execute(
                     bar.set_prefix(format!("{0} v {0} seed {1}", r.team_size, r.seed_index));
                     let t0 = start.elapsed().as_secs_f64();
                     let cost = r.cost_per_game();
-                    let result =
-                        run_with_progress(&m.run_options(&opts.out, r), bar.clone(), &mut || {
+                    let result = run_with_progress(
+                        &RunOptions {
+                            record: opts.record,
+                            ..m.run_options(&opts.out, r)
+                        },
+                        bar.clone(),
+                        &mut || {
                             total.inc(cost);
-                        });
+                        },
+                    );
                     multi.remove(&bar);
                     let t1 = start.elapsed().as_secs_f64();
                     match result {

@@ -349,6 +349,7 @@ impl Manifest {
             eval: self.eval.clone(),
             checkpoint_every: crate::run::DEFAULT_CHECKPOINT_EVERY,
             resume: crate::run::Resume::IfSame,
+            record: crate::run::RecordPlan::Nothing,
         }
     }
 

@@ -37,6 +37,7 @@ mod decision;
 mod learning;
 pub mod metrics;
 mod physics;
+mod recording;
 mod referee;
 mod sensing;
 mod session;

@@ -40,6 +40,8 @@ use bevy_rapier2d::prelude::Velocity;
 use serde::{Deserialize, Serialize};
 
 use super::RobotRng;
+use super::recording::Recorder;
+use crate::replay;
 
 /// The length of the β schedule when nothing says otherwise: the paper's 1000 games.
 pub const DEFAULT_SCHEDULE_GAMES: u32 = 1000;
@@ -181,6 +183,7 @@ pub struct Session {
     world: World,
     schedule: BetaSchedule,
     steps: u64,
+    recorder: Option<Recorder>,
 }
 
 impl Session {
@@ -204,6 +207,7 @@ impl Session {
             world,
             schedule: learning.schedule,
             steps: 0,
+            recorder: None,
         };
         session.apply_schedule();
         Ok(session)
@@ -285,14 +289,19 @@ impl Session {
         let per_cycle = self.config().steps_per_cycle;
         let base = self.steps;
         let mut done = 0u32;
+        let recorder = &mut self.recorder;
         self.world.schedule_scope(FixedUpdate, |world, schedule| {
             let mut ball = world.query_filtered::<&Transform, With<Ball>>();
+            let mut recorded = recorder.is_some().then(|| world.query());
             while limit.is_none_or(|n| done < n)
                 && !deadline
                     .is_some_and(|d| at_cycle_boundary(world, per_cycle) && Instant::now() >= d)
             {
                 schedule.run(world);
                 done += 1;
+                if let (Some(r), Some(q)) = (recorder.as_mut(), recorded.as_mut()) {
+                    r.after_step(world, q);
+                }
                 if let Some(f) = on_step.as_mut() {
                     let at = ball
                         .single(world)
@@ -313,6 +322,24 @@ impl Session {
         });
         self.steps += u64::from(done);
         done
+    }
+
+    /// Starts recording a replay: every decision cycle that begins from the next step on
+    /// becomes a [`replay::Frame`] (recording again starts afresh). Recording only reads the
+    /// world: the match plays the same bits.
+    pub fn start_recording(&mut self) {
+        let s = self.world().resource::<MatchState>();
+        let kick_off = !s.started || s.game_over || self.world().resource::<SimControl>().kick_off;
+        self.recorder = Some(Recorder::new(kick_off));
+    }
+
+    /// Stops recording and returns the frames, in order (empty when not recording). After
+    /// [`Session::play_game`] they are the game's, for [`replay::Header::robots`]' order.
+    pub fn stop_recording(&mut self) -> Vec<replay::Frame> {
+        self.recorder
+            .take()
+            .map(Recorder::finish)
+            .unwrap_or_default()
     }
 
     /// The match between two games: `None` in the middle of a game.

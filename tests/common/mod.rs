@@ -34,5 +34,6 @@ pub fn options(config: SimConfig, games: u32, out: PathBuf) -> RunOptions {
         eval: EvalOptions::off(),
         checkpoint_every: 0,
         resume: Resume::No,
+        record: Default::default(),
     }
 }

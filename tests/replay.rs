@@ -1,0 +1,290 @@
+//! Replays: recording changes nothing, a recorded game is what a live run of the same seed
+//! shows cycle by cycle, `--record` plans keep the games they say, the committed version-1
+//! file keeps opening, broken files are refused with a message and nothing written, and
+//! `render` draws the game into a GIF without a display.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use aspl_soccer::logic::config::{SimConfig, TeamKind};
+use aspl_soccer::logic::team::{PerTeam, Team};
+use aspl_soccer::raster::{BALL_RGB, BLUE_RGB, PITCH_RGB, YELLOW_RGB};
+use aspl_soccer::replay::{Event, Kept, Replay, VERSION};
+use aspl_soccer::run::{RecordPlan, run};
+use aspl_soccer::sim::{Learning, Session};
+
+fn small(size: usize, cycles: u32, seed: u64) -> SimConfig {
+    common::config(size, TeamKind::Aspl, TeamKind::Scripted, cycles, seed)
+}
+
+#[test]
+fn a_recorded_game_is_the_live_game_cycle_by_cycle() {
+    let c = small(3, 400, 11);
+    let spc = u64::from(c.steps_per_cycle);
+    let mut recorded = Session::new(c.clone(), PerTeam::new(None, None), Learning::run(4)).unwrap();
+    recorded.start_recording();
+    let report = recorded.play_game();
+    let frames = recorded.stop_recording();
+    assert_eq!(frames.len(), 400, "a frame per cycle");
+    assert!(frames.iter().enumerate().all(|(i, f)| f.cycle == i as u32));
+    assert_eq!(frames[0].events.first(), Some(&Event::KickOff));
+    let goals: u32 = frames
+        .iter()
+        .flat_map(|f| &f.events)
+        .filter(|e| matches!(e, Event::Goal(_)))
+        .count() as u32;
+    let scored = report.stats.teams[Team::Blue].goals + report.stats.teams[Team::Yellow].goals;
+    assert_eq!(goals, scored, "every goal is an event");
+    let kicks = frames
+        .iter()
+        .flat_map(|f| &f.events)
+        .filter(|e| matches!(e, Event::Kick { .. }))
+        .count() as u32;
+    let kicked = report.stats.teams[Team::Blue].kicks + report.stats.teams[Team::Yellow].kicks;
+    assert_eq!(kicks, kicked, "every kick is an event");
+
+    // The same seed again, unrecorded and looked at after every physics step.
+    let mut live = Session::new(c, PerTeam::new(None, None), Learning::run(4)).unwrap();
+    let mut seen = 0;
+    while seen < frames.len() {
+        live.run_steps(1);
+        let clock = live.clock();
+        if clock.step % spc != 1 % spc {
+            continue;
+        }
+        let f = &frames[seen];
+        assert_eq!(clock.cycle as usize + usize::from(spc == 1), seen);
+        for (r, p) in live.robots().iter().zip(&f.robots) {
+            let dp = (r.pos - p.pos()).abs();
+            assert!(
+                dp.max_element() <= 0.0005 + 1e-6,
+                "cycle {seen} {:?}: {dp}",
+                r.id
+            );
+            assert!((r.heading - p.heading_rad()).abs() <= 0.0005 + 1e-6);
+            assert_eq!(usize::from(p.level), r.level.index(), "cycle {seen}");
+        }
+        assert!((live.ball() - f.ball_pos()).abs().max_element() <= 0.0005 + 1e-6);
+        assert_eq!(f.score, clock.score.0.map(|s| s as u16));
+        seen += 1;
+    }
+    // Recording only read the world: the same game, bit for bit.
+    live.run_steps(u32::try_from(400 * spc).unwrap());
+    assert_eq!(live.log()[0], report);
+}
+
+fn record(plan: RecordPlan, games: u32, dir: &Path) -> Vec<String> {
+    let c = small(1, 300, 3);
+    let opts = aspl_soccer::run::RunOptions {
+        record: plan,
+        ..common::options(c, games, dir.to_path_buf())
+    };
+    run(&opts).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(dir.join("replays"))
+        .map(|d| {
+            d.map(|e| e.unwrap().file_name().into_string().unwrap())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+#[test]
+fn record_plans_keep_the_games_they_say() {
+    let d = tempfile::tempdir().unwrap();
+    assert_eq!(
+        record(RecordPlan::Every(2), 5, &d.path().join("every")),
+        [
+            "game-000000.replay.gz",
+            "game-000002.replay.gz",
+            "game-000004.replay.gz"
+        ]
+    );
+    assert_eq!(
+        record(RecordPlan::Last(2), 4, &d.path().join("last")),
+        ["game-000002.replay.gz", "game-000003.replay.gz"]
+    );
+    assert!(record(RecordPlan::Nothing, 2, &d.path().join("none")).is_empty());
+    let all = d.path().join("all");
+    assert_eq!(record(RecordPlan::All, 2, &all).len(), 2);
+    let r = Replay::load(&all.join("replays/game-000001.replay.gz")).unwrap();
+    assert_eq!(r.header.version, VERSION);
+    assert_eq!(r.header.game, 1);
+    assert_eq!(r.header.config, small(1, 300, 3));
+    assert_eq!(r.frames.len(), 300);
+    assert_eq!(r.end.cycles, 300);
+    let blue = r.header.teams[Team::Blue].policy.clone().unwrap();
+    assert_eq!((blue.source.as_str(), blue.games_trained), ("fresh", 1));
+    assert!(r.header.teams[Team::Yellow].policy.is_none(), "scripted");
+    // Goals: the 10 s up to each goal and 1 s past it, one file per game with a goal.
+    let goals = d.path().join("goals");
+    let names = record(RecordPlan::Goals, 3, &goals);
+    assert!(!names.is_empty(), "a 1 v 1 game of 30 s has a goal");
+    for n in names {
+        assert!(n.ends_with("-goals.replay.gz"), "{n}");
+        let r = Replay::load(&goals.join("replays").join(&n)).unwrap();
+        assert_eq!(
+            r.header.kept,
+            Kept::Goals {
+                before: 100,
+                after: 10
+            }
+        );
+        let scored = u32::from(r.end.score[0] + r.end.score[1]);
+        let kept = r.frames.iter().filter(|f| f.has_goal()).count() as u32;
+        assert_eq!(kept, scored, "{n}: every goal kept");
+        assert!(r.frames.len() as u32 <= scored * 110);
+        assert!(r.frames.len() < 300 || scored >= 3);
+    }
+}
+
+#[test]
+fn the_committed_version_1_replay_still_opens() {
+    let r = Replay::load(Path::new("tests/data/replay-v1.replay.gz")).unwrap();
+    assert_eq!(r.header.version, 1);
+    assert_eq!(r.header.seed, 5);
+    assert_eq!(r.header.robots.len(), 2);
+    assert_eq!(r.header.teams[Team::Yellow].kind, TeamKind::Scripted);
+    assert_eq!(r.frames.len(), 120);
+    assert_eq!(r.end.score, [0, 2]);
+    assert_eq!(r.frames[0].events[0], Event::KickOff);
+    let goals: Vec<u32> = r
+        .frames
+        .iter()
+        .filter(|f| f.has_goal())
+        .map(|f| f.cycle)
+        .collect();
+    assert_eq!(goals.len(), 2);
+}
+
+fn cli(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aspl-soccer"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn fails(args: &[&str], needle: &str) {
+    let o = cli(args);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{args:?} should fail");
+    assert!(!e.contains("panicked"), "{args:?}: {e}");
+    assert!(e.contains(needle), "{args:?}: `{needle}` not in {e}");
+}
+
+#[test]
+fn broken_replays_are_refused_and_nothing_is_written() {
+    let d = tempfile::tempdir().unwrap();
+    let bytes = std::fs::read("tests/data/replay-v1.replay.gz").unwrap();
+    let cut = d.path().join("cut.replay.gz");
+    std::fs::write(&cut, &bytes[..bytes.len() * 2 / 3]).unwrap();
+    let foreign = d.path().join("policy.json.gz");
+    std::fs::copy("assets/policies/blue.policy.json.gz", &foreign).unwrap();
+    let out = d.path().join("out.gif");
+    let out_s = out.to_str().unwrap();
+    for (file, needle) in [
+        (cut.to_str().unwrap(), "truncated"),
+        (foreign.to_str().unwrap(), "not an aspl-soccer replay"),
+        ("no/such.replay.gz", "cannot read"),
+    ] {
+        fails(&["render", file, "--out", out_s], needle);
+        fails(&["replay", file], needle);
+    }
+    assert!(!out.exists());
+    let fixture = "tests/data/replay-v1.replay.gz";
+    fails(&["render", fixture, "--out", "x.avi"], ".gif or .mp4");
+    fails(
+        &["render", fixture, "--out", out_s, "--from", "500"],
+        "no frame in cycles 500",
+    );
+    fails(
+        &["render", fixture, "--out", out_s, "--size", "9x9"],
+        "not a size",
+    );
+    let mp4 = d.path().join("g.mp4");
+    let o = Command::new(env!("CARGO_BIN_EXE_aspl-soccer"))
+        .args(["render", fixture, "--out", mp4.to_str().unwrap()])
+        .env("PATH", "")
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("needs `ffmpeg` on PATH"));
+    assert!(!mp4.exists());
+    assert_eq!(
+        std::fs::read_dir(d.path()).unwrap().count(),
+        2,
+        "no temporary left"
+    );
+}
+
+/// Decodes a GIF into full RGB frames.
+fn gif_frames(path: &Path) -> Vec<Vec<[u8; 3]>> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = options
+        .read_info(std::fs::File::open(path).unwrap())
+        .unwrap();
+    let (w, h) = (d.width() as usize, d.height() as usize);
+    let mut screen = vec![[0u8; 3]; w * h];
+    let mut out = Vec::new();
+    while let Some(f) = d.read_next_frame().unwrap() {
+        for y in 0..f.height as usize {
+            for x in 0..f.width as usize {
+                let p = &f.buffer[(y * f.width as usize + x) * 4..][..3];
+                screen[(f.top as usize + y) * w + f.left as usize + x] = [p[0], p[1], p[2]];
+            }
+        }
+        out.push(screen.clone());
+    }
+    out
+}
+
+#[test]
+fn render_draws_the_pitch_both_teams_and_the_ball_into_a_gif() {
+    let d = tempfile::tempdir().unwrap();
+    let gif = d.path().join("game.gif");
+    let o = cli(&[
+        "render",
+        "tests/data/replay-v1.replay.gz",
+        "--out",
+        gif.to_str().unwrap(),
+        "--size",
+        "240x180",
+        "--from",
+        "10",
+        "--to",
+        "49",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let frames = gif_frames(&gif);
+    assert_eq!(frames.len(), 40, "cycles 10 to 49");
+    for f in [&frames[0], &frames[39]] {
+        let count = |c: [u8; 3]| f.iter().filter(|p| **p == c).count();
+        assert!(
+            count(PITCH_RGB) > 240 * 180 / 2,
+            "the pitch fills the frame"
+        );
+        assert!(count(BLUE_RGB) >= 6, "a blue robot");
+        assert!(count(YELLOW_RGB) >= 6, "a yellow robot");
+        assert!(count(BALL_RGB) >= 4, "the ball");
+    }
+    assert_ne!(frames[0], frames[39], "the game moves");
+    // Goals only: each goal's 10 s up to it and 1 s after, inside the game.
+    let goals = d.path().join("goals.gif");
+    let o = cli(&[
+        "render",
+        "tests/data/replay-v1.replay.gz",
+        "--out",
+        goals.to_str().unwrap(),
+        "--goals-only",
+        "--size",
+        "64x48",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = Replay::load(Path::new("tests/data/replay-v1.replay.gz")).unwrap();
+    let expected: usize = r.goal_windows(100, 10).iter().map(|w| w.len()).sum();
+    assert_eq!(gif_frames(&goals).len(), expected);
+}
