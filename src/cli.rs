@@ -79,6 +79,8 @@ fn run_app(a: AppArgs) -> Result<()> {
         screenshot: a.screenshot,
         size: a.window,
         problems: Vec::new(),
+        replay: None,
+        replay_url: None,
     });
     anyhow::ensure!(exit.is_success(), "the app stopped with an error");
     Ok(())
@@ -109,7 +111,8 @@ fn run_replay(
         screenshot,
         size: window,
         problems: Vec::new(),
-        replay: Some((file, replay)),
+        replay: Some((file.display().to_string(), replay)),
+        replay_url: None,
     });
     anyhow::ensure!(exit.is_success(), "the app stopped with an error");
     Ok(())

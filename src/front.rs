@@ -27,6 +27,12 @@ use crate::sim::metrics::EvalRow;
 use crate::sim::{BetaSchedule, GameReport, GameStats, Learning, Session, StepView};
 pub use crate::sim::{Clock, Inspection, RobotView};
 
+mod player;
+pub use player::{MARK_FRAMES as REPLAY_MARK_FRAMES, Player, REPLAY_SPEEDS, ReplayKick};
+
+/// Where the desktop app saves a recorded game by default.
+pub const DEFAULT_REPLAY_PATH: &str = "aspl-soccer.replay.gz";
+
 /// The trained policies the app starts with, gzipped policy files: `scripts/train-assets.sh`
 /// makes them with `aspl-soccer train` (ASPL blue against pure-Q yellow, 5 v 5) and they are
 /// compiled in, so the desktop and the browser app need no files to show trained play.
@@ -157,6 +163,30 @@ pub enum UiAction {
         /// Kick if the ball is in front.
         kick: bool,
     },
+    /// Open a replay file and watch it instead of the live match (which waits, paused).
+    OpenReplay(std::path::PathBuf),
+    /// A replay file's contents (from the browser's file picker or a URL), named for the
+    /// messages.
+    OpenReplayBytes(String, Vec<u8>),
+    /// Back to the live match.
+    CloseReplay,
+    /// Put the replay's cursor on this frame (the scrubber).
+    SeekReplay(usize),
+    /// One frame back (live play: nothing).
+    StepBack,
+    /// Jump to the replay's next goal.
+    NextGoal,
+    /// Jump to the replay's next goal or shot.
+    NextShot,
+    /// Jump back to the replay's previous goal.
+    PreviousGoal,
+    /// The replay's speed, × real time.
+    SetReplaySpeed(f64),
+    /// Start recording the game on screen (until the game ends or it is stopped).
+    StartRecording,
+    /// Stop recording; save the replay to this path, or (`None`) keep it in
+    /// [`Front::recorded`] for the browser to download.
+    StopRecording(Option<std::path::PathBuf>),
 }
 
 /// A line in the panel: what the last file action did, or why it failed.
@@ -234,6 +264,13 @@ pub struct Front {
     /// of that folder's `eval.csv` for its side. A team whose policy has no such record (a
     /// fresh table, a file from elsewhere) has no rows.
     pub eval_curve: Vec<EvalRow>,
+    /// The replay being watched, if one is open: the view and the panel show it instead of
+    /// the live match, which waits.
+    pub replay: Option<Player>,
+    /// The game being recorded (its index), if recording.
+    pub recording: Option<u32>,
+    /// The last recording, when it was stopped without a path (the browser downloads it).
+    pub recorded: Option<crate::replay::Replay>,
     owed_steps: f64,
     pending_cycles: u32,
     frame: u64,
@@ -305,6 +342,9 @@ impl Front {
             kicks: VecDeque::new(),
             collisions: VecDeque::new(),
             eval_curve: Vec::new(),
+            replay: None,
+            recording: None,
+            recorded: None,
             owed_steps: 0.0,
             pending_cycles: 0,
             frame: 0,
@@ -313,9 +353,12 @@ impl Front {
         Ok(front)
     }
 
-    /// The config the match runs with.
+    /// The config the match runs with (a replay's own while one is open).
     pub fn config(&self) -> &SimConfig {
-        self.session.config()
+        match &self.replay {
+            Some(p) => &p.replay.header.config,
+            None => self.session.config(),
+        }
     }
 
     /// The running match (read-only: the panel changes it through [`Front::apply`]).
@@ -323,9 +366,12 @@ impl Front {
         &self.session
     }
 
-    /// The match clock and score.
+    /// The match clock and score (a replay's, at its cursor, while one is open).
     pub fn clock(&self) -> Clock {
-        self.session.clock()
+        match &self.replay {
+            Some(p) => p.clock(),
+            None => self.session.clock(),
+        }
     }
 
     /// The current game's statistics so far.
@@ -348,9 +394,12 @@ impl Front {
         self.session.learning(team)
     }
 
-    /// The resolved pitch.
+    /// The resolved pitch (a replay's while one is open).
     pub fn pitch(&self) -> Pitch {
-        self.session.pitch()
+        match &self.replay {
+            Some(p) => p.replay.header.config.pitch(),
+            None => self.session.pitch(),
+        }
     }
 
     /// Frames advanced so far (the clock of the kick and collision marks).
@@ -385,12 +434,27 @@ impl Front {
                 self.rebuild();
             }
             UiAction::SetLearning(team, on) => self.session.set_learning(team, on),
-            UiAction::SetPaused(p) => self.paused = p,
-            UiAction::StepCycle => self.pending_cycles += 1,
-            UiAction::SetSpeed(s) => {
-                self.speed = s;
-                self.owed_steps = 0.0;
-            }
+            UiAction::SetPaused(p) => match &mut self.replay {
+                Some(r) => {
+                    // Play at the last frame starts again from the first.
+                    if !p && r.cursor() + 1 >= r.len() {
+                        r.seek(0);
+                    }
+                    r.playing = !p && r.len() > 1;
+                }
+                None => self.paused = p,
+            },
+            UiAction::StepCycle => match &mut self.replay {
+                Some(r) => r.step(1),
+                None => self.pending_cycles += 1,
+            },
+            UiAction::SetSpeed(s) => match &mut self.replay {
+                Some(r) => r.speed = s.factor().unwrap_or(64.0),
+                None => {
+                    self.speed = s;
+                    self.owed_steps = 0.0;
+                }
+            },
             UiAction::ResetWeights => self.draft.potentials = Default::default(),
             UiAction::ResetRule => self.draft.rule = Default::default(),
             UiAction::ResetLearning => {
@@ -447,11 +511,181 @@ impl Front {
                 self.selected = Some(RobotId { team, number: next });
             }
             UiAction::PlaceBall(at) => {
-                self.session.place_ball(at);
-                self.trail.clear();
+                if self.replay.is_none() {
+                    self.session.place_ball(at);
+                    self.trail.clear();
+                }
             }
             UiAction::Drive { drive, kick } => {
-                self.session.drive(self.selected, drive, kick);
+                if self.replay.is_none() {
+                    self.session.drive(self.selected, drive, kick);
+                }
+            }
+            UiAction::OpenReplay(path) => match std::fs::read(&path) {
+                Ok(bytes) => self.open_replay(path.display().to_string(), &bytes),
+                Err(e) => self.fail(format!("cannot read {}: {e}", path.display())),
+            },
+            UiAction::OpenReplayBytes(name, bytes) => self.open_replay(name, &bytes),
+            UiAction::CloseReplay => {
+                if self.replay.take().is_some() {
+                    self.selected = self.selected.filter(|id| {
+                        id.number as usize <= self.session.config().team(id.team).size
+                    });
+                }
+            }
+            UiAction::SeekReplay(i) => {
+                if let Some(r) = &mut self.replay {
+                    r.seek(i);
+                }
+            }
+            UiAction::StepBack => {
+                if let Some(r) = &mut self.replay {
+                    r.step(-1);
+                }
+            }
+            UiAction::NextGoal | UiAction::NextShot | UiAction::PreviousGoal => {
+                if let Some(r) = &mut self.replay {
+                    let moved = match action {
+                        UiAction::NextGoal => r.next_event(false),
+                        UiAction::NextShot => r.next_event(true),
+                        _ => r.previous_goal(),
+                    };
+                    if !moved {
+                        let what = match action {
+                            UiAction::NextShot => "no goal or shot after this cycle",
+                            UiAction::NextGoal => "no goal after this cycle",
+                            _ => "no goal before this cycle",
+                        };
+                        self.message = Some(Message {
+                            text: what.into(),
+                            error: false,
+                        });
+                    }
+                }
+            }
+            UiAction::SetReplaySpeed(s) => {
+                if let Some(r) = &mut self.replay {
+                    r.speed = s.clamp(0.05, 1000.0);
+                }
+            }
+            UiAction::StartRecording => {
+                if self.replay.is_none() && self.recording.is_none() {
+                    self.session.start_recording();
+                    self.recording = Some(self.session.clock().game);
+                    self.message = Some(Message {
+                        text: format!(
+                            "recording game {} (until it ends or you stop)",
+                            self.session.clock().game + 1
+                        ),
+                        error: false,
+                    });
+                }
+            }
+            UiAction::StopRecording(path) => self.stop_recording(path),
+        }
+    }
+
+    /// Opens a replay file's bytes; a broken file is a message and changes nothing.
+    fn open_replay(&mut self, name: String, bytes: &[u8]) {
+        match crate::replay::Replay::read(bytes) {
+            Ok(r) => self.watch(name, r),
+            Err(e) => self.fail(format!("cannot open {name}: {e}")),
+        }
+    }
+
+    /// Watches replay `r` (named `name` in the messages) instead of the live match, from its
+    /// first frame, paused. One without frames is refused with a message.
+    pub fn watch(&mut self, name: String, r: crate::replay::Replay) {
+        if r.frames.is_empty() {
+            self.fail(format!("{name}: the replay has no frames"));
+            return;
+        }
+        let h = &r.header;
+        self.message = Some(Message {
+            text: format!(
+                "opened {name}: game {} of seed {}, {} v {}, {} frames",
+                h.game + 1,
+                h.seed,
+                h.config.blue.size,
+                h.config.yellow.size,
+                r.frames.len()
+            ),
+            error: false,
+        });
+        let size = |t: Team| r.header.config.team(t).size;
+        self.selected = self
+            .selected
+            .filter(|id| usize::from(id.number) <= size(id.team))
+            .or_else(|| {
+                (size(Team::Blue) > 0).then_some(RobotId {
+                    team: Team::Blue,
+                    number: 1,
+                })
+            });
+        self.replay = Some(Player::new(name, r));
+    }
+
+    /// Ends a recording: the frames of the game it began in become a replay, saved to `path`
+    /// or kept in [`Front::recorded`].
+    fn stop_recording(&mut self, path: Option<std::path::PathBuf>) {
+        let Some(game) = self.recording.take() else {
+            return;
+        };
+        let mut frames = self.session.stop_recording();
+        // Only the game the recording began in (a fast frame may run into the next one).
+        if let Some(cut) = frames.windows(2).position(|w| w[1].cycle <= w[0].cycle) {
+            frames.truncate(cut + 1);
+        }
+        let Some(last) = frames.last() else {
+            self.fail("nothing was recorded yet (no decision cycle ran)".into());
+            return;
+        };
+        let mut score = last.score;
+        let mut trials = 0;
+        for e in frames.iter().flat_map(|f| &f.events) {
+            trials += u32::from(matches!(
+                e,
+                crate::replay::Event::Goal(_) | crate::replay::Event::TimeOut
+            ));
+        }
+        for e in &last.events {
+            if let crate::replay::Event::Goal(t) = e {
+                score[t.index()] += 1;
+            }
+        }
+        let c = self.session.config().clone();
+        let teams = PerTeam::from_fn(|t| crate::replay::TeamInfo {
+            kind: c.team(t).kind,
+            size: c.team(t).size,
+            learning: self.session.learning(t),
+            policy: self.session.policies()[t]
+                .as_ref()
+                .map(|p| crate::replay::Provenance {
+                    source: "the app".into(),
+                    games_trained: p.games_trained,
+                }),
+        });
+        let replay = crate::replay::Replay {
+            header: crate::replay::Header::new(&c, game, teams, crate::replay::Kept::Game),
+            end: crate::replay::End {
+                cycles: last.cycle + 1,
+                score,
+                trials,
+            },
+            frames,
+        };
+        let n = replay.frames.len();
+        match path {
+            Some(path) => {
+                let r = replay.save(&path);
+                self.report(r.map(|()| format!("saved {n} recorded cycles to {}", path.display())));
+            }
+            None => {
+                self.recorded = Some(replay);
+                self.message = Some(Message {
+                    text: format!("recorded {n} cycles"),
+                    error: false,
+                });
             }
         }
     }
@@ -480,6 +714,10 @@ impl Front {
     /// the physics steps run.
     pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
         self.frame += 1;
+        if let Some(r) = &mut self.replay {
+            r.advance(real_dt);
+            return 0;
+        }
         let per_cycle = self.config().steps_per_cycle;
         let target = if self.pending_cycles > 0 {
             let n = self.pending_cycles * per_cycle;
@@ -517,6 +755,12 @@ impl Front {
         let done = self.session.step_until(limit, deadline, |s| {
             record_step(s, frame, trail, kicks, collisions);
         });
+        // A recording ends with its game; the desktop saves it where the panel says.
+        if let Some(game) = self.recording
+            && self.session.clock().game != game
+        {
+            self.stop_recording(None);
+        }
         let step = self.session.steps();
         self.kicks
             .retain(|k| frame - k.frame < MARK_FRAMES && step - k.step < MARK_STEPS);
@@ -526,19 +770,28 @@ impl Front {
         done
     }
 
-    /// Every robot as the view draws it, in canonical order.
+    /// Every robot as the view draws it, in canonical order (a replay's at its cursor).
     pub fn robots(&mut self) -> Vec<RobotView> {
-        self.session.robots()
+        match &self.replay {
+            Some(p) => p.robots(),
+            None => self.session.robots(),
+        }
     }
 
     /// The ball's position.
     pub fn ball(&mut self) -> Vec2 {
-        self.session.ball()
+        match &self.replay {
+            Some(p) => p.ball(),
+            None => self.session.ball(),
+        }
     }
 
-    /// The inspector's view of robot `id`.
+    /// The inspector's view of robot `id` (none in a replay: tables are not recorded).
     pub fn inspect(&mut self, id: RobotId) -> Option<Inspection> {
-        self.session.inspect(id)
+        match self.replay {
+            Some(_) => None,
+            None => self.session.inspect(id),
+        }
     }
 
     fn first_robot(&self, team: Team) -> Option<RobotId> {
@@ -651,6 +904,7 @@ impl Front {
         match Session::new(config, keep, live_learning()) {
             Ok(session) => {
                 self.session = session;
+                self.recording = None;
                 self.eval_curve.retain(|r| kept[r.team]);
                 self.trail.clear();
                 self.kicks.clear();

@@ -17,6 +17,7 @@ const FRONT_END_API: &[&str] = &[
     "Observations",
     "Body",
     "ExternalAction",
+    "potentials_at",
     "RobotView",
     "Inspection",
     "GameReport",

@@ -288,3 +288,132 @@ fn render_draws_the_pitch_both_teams_and_the_ball_into_a_gif() {
     let expected: usize = r.goal_windows(100, 10).iter().map(|w| w.len()).sum();
     assert_eq!(gif_frames(&goals).len(), expected);
 }
+
+mod app_model {
+    //! The app's replay player and recorder, without a window ([`Front`]).
+
+    use super::*;
+    use aspl_soccer::front::{Front, Speed, UiAction};
+    use std::time::Duration;
+
+    const FIXTURE: &str = "tests/data/replay-v1.replay.gz";
+
+    fn front() -> Front {
+        Front::new(small(2, 200, 3), PerTeam::new(None, None)).unwrap()
+    }
+
+    #[test]
+    fn the_player_shows_the_recorded_cycle_and_moves_as_asked() {
+        let r = Replay::load(Path::new(FIXTURE)).unwrap();
+        let mut f = front();
+        f.apply(UiAction::OpenReplay(FIXTURE.into()));
+        assert!(f.replay.is_some(), "{:?}", f.message);
+        assert_eq!(f.config(), &r.header.config, "the replay's own match");
+        assert_eq!(f.robots().len(), 2, "1 v 1, not the live 2 v 2");
+        // The scrubber lands on the recorded cycle, with its poses, ball and score.
+        for i in [0, 37, 119, 500] {
+            f.apply(UiAction::SeekReplay(i));
+            let want = &r.frames[i.min(119)];
+            assert_eq!(f.clock().cycle, want.cycle);
+            assert_eq!(f.clock().score.0, want.score.map(u32::from));
+            for (v, p) in f.robots().iter().zip(&want.robots) {
+                assert_eq!((v.pos, v.heading), (p.pos(), p.heading_rad()));
+                assert_eq!(v.level.index(), usize::from(p.level));
+                assert!(
+                    v.potentials.ar_b > 0.0,
+                    "potentials of the recorded positions"
+                );
+            }
+            assert_eq!(f.ball(), want.ball_pos());
+        }
+        // Frame back and on, the next goal, the previous goal.
+        f.apply(UiAction::SeekReplay(10));
+        f.apply(UiAction::StepBack);
+        f.apply(UiAction::StepBack);
+        f.apply(UiAction::StepCycle);
+        assert_eq!(f.clock().cycle, 9);
+        let goals: Vec<u32> = r
+            .frames
+            .iter()
+            .filter(|x| x.has_goal())
+            .map(|x| x.cycle)
+            .collect();
+        f.apply(UiAction::NextGoal);
+        assert_eq!(f.clock().cycle, goals[0]);
+        f.apply(UiAction::NextGoal);
+        assert_eq!(f.clock().cycle, goals[1]);
+        f.apply(UiAction::NextGoal);
+        assert_eq!(
+            f.clock().cycle,
+            goals[1],
+            "no goal after the last: it stays"
+        );
+        assert!(f.message.as_ref().unwrap().text.contains("no goal after"));
+        f.apply(UiAction::PreviousGoal);
+        assert_eq!(f.clock().cycle, goals[0]);
+        // Playing at 4x: 40 cycles a second of wall time; the live match does not move.
+        f.apply(UiAction::SeekReplay(0));
+        f.apply(UiAction::SetPaused(false));
+        f.apply(UiAction::SetSpeed(Speed::X4));
+        let live = f.session().clock();
+        f.advance(Duration::from_millis(100), Duration::from_millis(100));
+        assert_eq!(f.clock().cycle, 4);
+        assert_eq!(f.session().clock(), live);
+        f.apply(UiAction::SetPaused(true));
+        f.advance(Duration::from_millis(100), Duration::from_millis(100));
+        assert_eq!(f.clock().cycle, 4, "paused");
+        // Close: back to the live 2 v 2.
+        f.apply(UiAction::CloseReplay);
+        assert!(f.replay.is_none());
+        assert_eq!(f.robots().len(), 4);
+    }
+
+    #[test]
+    fn a_broken_replay_is_a_message_and_changes_nothing() {
+        let d = tempfile::tempdir().unwrap();
+        let bytes = std::fs::read(FIXTURE).unwrap();
+        let mut f = front();
+        f.run_steps(30);
+        let before = f.session().clock();
+        for cut in [0, 20, bytes.len() / 2, bytes.len() - 3] {
+            f.apply(UiAction::OpenReplayBytes(
+                "cut.replay.gz".into(),
+                bytes[..cut].to_vec(),
+            ));
+            let m = f.message.clone().unwrap();
+            assert!(m.error && m.text.contains("cut.replay.gz"), "{m:?}");
+            assert!(f.replay.is_none());
+        }
+        f.apply(UiAction::OpenReplay(d.path().join("none.replay.gz")));
+        assert!(f.message.clone().unwrap().text.contains("cannot read"));
+        assert!(f.replay.is_none());
+        assert_eq!(f.session().clock(), before);
+        assert_eq!(f.robots().len(), 4);
+    }
+
+    #[test]
+    fn the_app_records_the_game_on_screen() {
+        let d = tempfile::tempdir().unwrap();
+        let mut f = front();
+        f.run_steps(6 * 20);
+        f.apply(UiAction::StartRecording);
+        f.run_steps(6 * 50);
+        let path = d.path().join("mine.replay.gz");
+        f.apply(UiAction::StopRecording(Some(path.clone())));
+        assert!(!f.message.clone().unwrap().error, "{:?}", f.message);
+        let r = Replay::load(&path).unwrap();
+        assert_eq!(r.frames.len(), 50);
+        assert_eq!(r.frames[0].cycle, 20, "from the cycle it started in");
+        assert_eq!(r.header.config, small(2, 200, 3));
+        // Recording stops with the game (200 cycles), kept for the panel to save.
+        f.apply(UiAction::StartRecording);
+        f.run_steps(6 * 400);
+        assert!(f.recording.is_none());
+        let r = f.recorded.take().expect("a finished recording");
+        assert_eq!(r.frames.len(), 200 - 70);
+        assert_eq!(r.end.cycles, 200);
+        // And it opens in the player.
+        f.watch("recorded".into(), r);
+        assert!(f.replay.is_some());
+    }
+}

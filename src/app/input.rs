@@ -32,6 +32,16 @@ pub enum Tap {
     Speed,
     /// Toggle an overlay.
     Overlay(Overlay),
+    /// A replay: one frame back.
+    StepBack,
+    /// A replay: the next goal.
+    NextGoal,
+    /// A replay: the next goal or shot.
+    NextShot,
+    /// Close the replay (back to the live match).
+    CloseReplay,
+    /// Start or stop recording the game on screen.
+    Record,
 }
 
 /// The overlays a key toggles.
@@ -109,12 +119,47 @@ pub const KEYS: &[Binding] = &[
         Tap::Held,
     ),
     bind(&[], "Drag the ball", "move it (any team kind)", Tap::Held),
-    bind(&[KeyCode::KeyP], "P", "pause / run", Tap::Pause),
+    bind(
+        &[KeyCode::KeyP],
+        "P",
+        "pause / run (a replay: play / pause)",
+        Tap::Pause,
+    ),
     bind(
         &[KeyCode::Period],
         ".",
-        "one decision cycle (while paused)",
+        "one decision cycle (while paused; a replay: one frame on)",
         Tap::Step,
+    ),
+    bind(
+        &[KeyCode::Comma],
+        ",",
+        "a replay: one frame back",
+        Tap::StepBack,
+    ),
+    bind(
+        &[KeyCode::KeyG],
+        "G",
+        "a replay: the next goal",
+        Tap::NextGoal,
+    ),
+    bind(
+        &[KeyCode::KeyH],
+        "H",
+        "a replay: the next goal or shot",
+        Tap::NextShot,
+    ),
+    bind(
+        &[KeyCode::Escape],
+        "Esc",
+        "close the replay (back to the live match)",
+        Tap::CloseReplay,
+    ),
+    bind(
+        &[KeyCode::KeyR],
+        "R",
+        "record the game on screen / stop and save it",
+        Tap::Record,
     ),
     bind(&[KeyCode::KeyN], "N", "new game", Tap::NewGame),
     bind(
@@ -169,7 +214,26 @@ pub const KEYS: &[Binding] = &[
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<HelpOpen>();
-    app.add_systems(Update, (keys, mouse).in_set(AppSystems::Input));
+    app.add_systems(Update, (keys, mouse, drop_files).in_set(AppSystems::Input));
+}
+
+/// A file dropped on the window: a replay opens, a config loads (desktop only: the browser
+/// has its file picker).
+fn drop_files(
+    mut dropped: MessageReader<bevy::window::FileDragAndDrop>,
+    mut front: NonSendMut<Front>,
+) {
+    for d in dropped.read() {
+        let bevy::window::FileDragAndDrop::DroppedFile { path_buf, .. } = d else {
+            continue;
+        };
+        let name = path_buf.to_string_lossy();
+        if name.ends_with(".ron") || name.ends_with(".ron.gz") {
+            front.apply(UiAction::LoadConfig(path_buf.clone()));
+        } else {
+            front.apply(UiAction::OpenReplay(path_buf.clone()));
+        }
+    }
 }
 
 fn keys(
@@ -218,8 +282,22 @@ fn keys(
                 Tap::Held | Tap::Help => {}
                 Tap::SelectNext => front.apply(UiAction::SelectNext),
                 Tap::Pause => {
-                    let paused = !front.paused;
+                    let paused = match &front.replay {
+                        Some(r) => r.playing,
+                        None => !front.paused,
+                    };
                     front.apply(UiAction::SetPaused(paused));
+                }
+                Tap::StepBack => front.apply(UiAction::StepBack),
+                Tap::NextGoal => front.apply(UiAction::NextGoal),
+                Tap::NextShot => front.apply(UiAction::NextShot),
+                Tap::CloseReplay => front.apply(UiAction::CloseReplay),
+                Tap::Record => {
+                    if front.recording.is_some() {
+                        front.apply(UiAction::StopRecording(None));
+                    } else {
+                        front.apply(UiAction::StartRecording);
+                    }
                 }
                 Tap::Step => front.apply(UiAction::StepCycle),
                 Tap::NewGame => front.apply(UiAction::NewGame),

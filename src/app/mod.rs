@@ -44,6 +44,10 @@ pub struct AppOptions {
     pub size: Option<(u32, u32)>,
     /// What was wrong with the options (the browser's URL); the panel shows it at the start.
     pub problems: Vec<String>,
+    /// A replay to watch from the start (`aspl-soccer replay FILE`), with its name.
+    pub replay: Option<(String, crate::replay::Replay)>,
+    /// A replay to fetch and watch (the browser's `?replay=URL`, relative to the page).
+    pub replay_url: Option<String>,
 }
 
 impl AppOptions {
@@ -70,8 +74,10 @@ impl AppOptions {
                     Err(e) => problems.push(format!("speed={value}: {e}")),
                 },
                 "overlays" if value == "all" => options.all_overlays = true,
+                "replay" if !value.is_empty() => options.replay_url = Some(value.to_string()),
                 _ => problems.push(format!(
-                    "`{pair}` in the URL is not understood (team-size, speed, overlays=all)"
+                    "`{pair}` in the URL is not understood (team-size, speed, overlays=all, \
+                     replay=URL)"
                 )),
             }
         }
@@ -240,6 +246,9 @@ pub fn run(options: AppOptions) -> AppExit {
     if !problems.is_empty() {
         front.fail(problems.join("; "));
     }
+    if let Some((name, replay)) = options.replay {
+        front.watch(name, replay);
+    }
     let (w, h) = options.size.unwrap_or((1280, 800));
     let mut app = App::new();
     app.add_plugins(
@@ -294,6 +303,10 @@ pub fn run(options: AppOptions) -> AppExit {
     app.add_plugins((input::plugin, view::plugin, ui::plugin));
     #[cfg(target_arch = "wasm32")]
     app.add_plugins(web::plugin);
+    #[cfg(target_arch = "wasm32")]
+    if let Some(url) = options.replay_url {
+        web::fetch_replay(url);
+    }
     app.add_systems(
         Update,
         (

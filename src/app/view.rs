@@ -6,7 +6,7 @@
 use bevy::prelude::*;
 
 use super::{Overlays, PanelWidth, ViewCache};
-use crate::front::{Front, MARK_FRAMES, MARK_STEPS, TRAIL_STEPS};
+use crate::front::{Front, MARK_FRAMES, MARK_STEPS, REPLAY_MARK_FRAMES, TRAIL_STEPS};
 use crate::logic::aspl::Level;
 use crate::logic::pitch::{BALL_RADIUS_M, Pitch, ROBOT_HALF_M, ROBOT_SIZE_M, RobotId, Team};
 
@@ -270,7 +270,41 @@ fn draw_overlays(
             gizmos.circle_2d(r.pos, range, team_color(r.id.team).with_alpha(0.35));
         }
     }
-    if overlays.trail && front.trail.len() > 1 {
+    // A replay's trail and marks come from its frames, aged in frames.
+    if let Some(p) = &front.replay {
+        let trail = p.trail();
+        if overlays.trail && trail.len() > 1 {
+            let n = trail.len();
+            let points = trail.iter().copied().enumerate().map(|(i, at)| {
+                let a = 0.1 + 0.8 * i as f32 / n.max(20) as f32;
+                (at, BALL_ORANGE.with_alpha(a))
+            });
+            gizmos.linestrip_gradient_2d(points);
+        }
+        let fade = |frames: usize| (frames as f32 / REPLAY_MARK_FRAMES as f32).min(1.0);
+        if overlays.kicks {
+            for k in p.kicks() {
+                let color = if k.pass {
+                    Color::srgb(0.3, 1.0, 0.3)
+                } else {
+                    team_color(k.team)
+                };
+                let a = 1.0 - fade(k.age);
+                gizmos.arrow_2d(k.at, k.at + k.velocity * 0.12, color.with_alpha(a));
+            }
+        }
+        if overlays.collisions {
+            for (at, age) in p.collisions() {
+                let age = fade(age * 3 / 2);
+                gizmos.circle_2d(
+                    at,
+                    0.02 + 0.05 * age,
+                    Color::srgba(1.0, 0.2, 0.2, 1.0 - age),
+                );
+            }
+        }
+    }
+    if overlays.trail && front.replay.is_none() && front.trail.len() > 1 {
         let n = front.trail.len();
         let points = front.trail.iter().copied().enumerate().map(|(i, p)| {
             let a = 0.1 + 0.8 * i as f32 / n.max(TRAIL_STEPS) as f32;
@@ -278,7 +312,7 @@ fn draw_overlays(
         });
         gizmos.linestrip_gradient_2d(points);
     }
-    if overlays.kicks {
+    if overlays.kicks && front.replay.is_none() {
         for k in &front.kicks {
             let age = age(k.frame, k.step, 1.0);
             let color = if k.pass {
@@ -289,7 +323,7 @@ fn draw_overlays(
             gizmos.arrow_2d(k.at, k.at + k.velocity * 0.12, color.with_alpha(1.0 - age));
         }
     }
-    if overlays.collisions {
+    if overlays.collisions && front.replay.is_none() {
         for c in &front.collisions {
             let age = age(c.frame, c.step, 2.0 / 3.0);
             gizmos.circle_2d(

@@ -11,6 +11,8 @@
 //!   `aspl-soccer: first frame after N ms` to the console and sets
 //!   `data-aspl-first-frame-ms`.
 //! - What the URL got wrong is shown in the panel (and warned on the console).
+//! - `?replay=URL` fetches a replay (relative to the page) and opens it;
+//!   `data-aspl-replay` on `<body>` says `frame/frames cycle` while one is open.
 //! - Files: "Download" offers the config (`aspl-soccer.ron`) or a policy
 //!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker
 //!   (gzipped files are unpacked). The page's script reaches the same requests through the
@@ -33,6 +35,8 @@ pub enum FileKind {
     Config,
     /// A team's policy, as JSON (the format `train` writes).
     Policy(Team),
+    /// A replay (`.replay.gz`): opened to watch; a recording downloads as one.
+    Replay,
 }
 
 impl FileKind {
@@ -42,8 +46,9 @@ impl FileKind {
             "config" => Ok(FileKind::Config),
             "blue" => Ok(FileKind::Policy(Team::Blue)),
             "yellow" => Ok(FileKind::Policy(Team::Yellow)),
+            "replay" => Ok(FileKind::Replay),
             _ => Err(format!(
-                "unknown file kind `{s}`: use config, blue or yellow"
+                "unknown file kind `{s}`: use config, blue, yellow or replay"
             )),
         }
     }
@@ -53,6 +58,7 @@ impl FileKind {
         match self {
             FileKind::Config => "aspl-soccer.ron",
             FileKind::Policy(team) => crate::files::policy_file_name(team),
+            FileKind::Replay => crate::front::DEFAULT_REPLAY_PATH,
         }
     }
 
@@ -60,6 +66,7 @@ impl FileKind {
         match self {
             FileKind::Config => ".ron,.txt,.gz",
             FileKind::Policy(_) => ".json,.gz",
+            FileKind::Replay => ".gz",
         }
     }
 }
@@ -116,13 +123,27 @@ pub(super) fn plugin(app: &mut App) {
 
 /// Carries out the queued requests.
 fn serve_requests(mut front: NonSendMut<Front>) {
+    // A finished recording downloads as a replay.
+    if let Some(r) = front.recorded.take() {
+        let name = FileKind::Replay.file_name();
+        let n = r.frames.len();
+        let done =
+            download(name, &r.to_bytes()).map(|()| format!("downloaded {name} ({n} cycles)"));
+        front.report(done);
+    }
     let requests = REQUESTS.with(|q| std::mem::take(&mut *q.borrow_mut()));
     for r in requests {
         match r {
+            Request::Save(FileKind::Replay) => {
+                front.fail(
+                    "record a game first (Record, or the R key): it downloads when it stops".into(),
+                );
+            }
             Request::Save(kind) => {
                 let text = match kind {
                     FileKind::Config => Some(front.config().to_ron()),
                     FileKind::Policy(team) => front.policy_json(team),
+                    FileKind::Replay => unreachable!("served above"),
                 };
                 let Some(text) = text else {
                     let FileKind::Policy(team) = kind else {
@@ -150,6 +171,9 @@ fn serve_requests(mut front: NonSendMut<Front>) {
             }
             Request::Load(FileKind::Policy(team), name, bytes) => {
                 front.apply(UiAction::LoadPolicyBytes(team, name, bytes));
+            }
+            Request::Load(FileKind::Replay, name, bytes) => {
+                front.apply(UiAction::OpenReplayBytes(name, bytes));
             }
             Request::Failed(e) => front.fail(e),
         }
@@ -228,6 +252,36 @@ fn open_picker(kind: FileKind) -> Result<(), String> {
     Ok(())
 }
 
+/// Fetches the replay at `url` (relative to the page: `?replay=replays/demo.replay.gz`) and
+/// opens it when it arrives; a failed fetch is a message in the panel.
+pub fn fetch_replay(url: String) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let got = async {
+            let w = window().ok_or_else(|| "no window".to_string())?;
+            let fail = |e| js_error(&format!("cannot fetch {url}"), e);
+            let response = wasm_bindgen_futures::JsFuture::from(w.fetch_with_str(&url))
+                .await
+                .map_err(fail)?;
+            let response: web_sys::Response = response
+                .dyn_into()
+                .map_err(|_| format!("cannot fetch {url}: not a response"))?;
+            if !response.ok() {
+                return Err(format!("cannot fetch {url}: HTTP {}", response.status()));
+            }
+            let buffer =
+                wasm_bindgen_futures::JsFuture::from(response.array_buffer().map_err(fail)?)
+                    .await
+                    .map_err(fail)?;
+            Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+        }
+        .await;
+        request(match got {
+            Ok(bytes) => Request::Load(FileKind::Replay, url.clone(), bytes),
+            Err(e) => Request::Failed(e),
+        });
+    });
+}
+
 /// Writes the progress marker on `<body>` (see the module's documentation).
 fn mark_progress(front: NonSend<Front>, stats: Res<FrameStats>, mut first: Local<bool>) {
     let Some(body) = window().and_then(|w| w.document()).and_then(|d| d.body()) else {
@@ -246,6 +300,13 @@ fn mark_progress(front: NonSend<Front>, stats: Res<FrameStats>, mut first: Local
         format!("{:.1}", stats.sim_total * 1000.0),
     );
     set("data-aspl-team-size", config.blue.size.to_string());
+    // A replay's cursor: `frame/frames cycle`, empty without a replay.
+    set(
+        "data-aspl-replay",
+        front.replay.as_ref().map_or(String::new(), |p| {
+            format!("{}/{} {}", p.cursor(), p.len(), p.frame().cycle)
+        }),
+    );
     set(
         "data-aspl-message",
         front

@@ -45,7 +45,7 @@ mod spawn;
 mod world;
 
 pub use referee::learns_in_game;
-pub use sensing::pose;
+pub use sensing::{pose, potentials_at};
 pub use session::*;
 pub use world::*;
 

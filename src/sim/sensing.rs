@@ -103,3 +103,32 @@ pub(super) fn perceive(
         }
     }
 }
+
+/// The four potentials of every robot of `config` with the robots at `bodies` (every robot,
+/// sorted by id, with its heading) and the ball at `ball`: what the decision step computes
+/// from those positions, for a front-end that has positions but no running match (the app's
+/// replays). In the order of `bodies`.
+pub fn potentials_at(
+    config: &SimConfig,
+    bodies: &[(RobotId, Vec2, f32)],
+    ball: Vec2,
+) -> Vec<crate::logic::field::Potentials> {
+    let pitch = config.pitch();
+    let homes = super::spawn::lineup(config, &pitch);
+    let snapshot: Vec<(RobotId, Vec2)> = bodies.iter().map(|(id, p, _)| (*id, *p)).collect();
+    let mut view = LocalView::default();
+    bodies
+        .iter()
+        .map(|&(id, me, heading)| {
+            let home = homes
+                .iter()
+                .find(|(h, _)| *h == id)
+                .map_or(Vec2::ZERO, |(_, at)| *at);
+            let robot = Robot { id, home };
+            perceive(
+                config, &pitch, &robot, me, heading, ball, &snapshot, &mut view,
+            );
+            crate::logic::field::potentials(&view, &config.potentials)
+        })
+        .collect()
+}

@@ -15,6 +15,13 @@ pub(super) fn files_section(ui: &mut egui::Ui, front: &mut Front, _state: &mut P
             request(Request::Save(FileKind::Config));
         }
     });
+    ui.label("Replay (.replay.gz, from `--record` or Record)");
+    ui.horizontal(|ui| {
+        if ui.button("Open…").clicked() {
+            request(Request::Open(FileKind::Replay));
+        }
+        record_button(ui, front);
+    });
     for team in Team::BOTH {
         ui.colored_label(
             to_egui(team_color(team)),
@@ -36,6 +43,14 @@ pub(super) fn files_section(ui: &mut egui::Ui, front: &mut Front, _state: &mut P
 
 #[cfg(not(target_arch = "wasm32"))]
 pub(super) fn files_section(ui: &mut egui::Ui, front: &mut Front, state: &mut PanelState) {
+    ui.label("Replay (.replay.gz, from `--record` or Record; or drop one on the window)");
+    ui.text_edit_singleline(&mut state.replay_path);
+    ui.horizontal(|ui| {
+        if ui.button("Open replay").clicked() {
+            front.apply(UiAction::OpenReplay(state.replay_path.clone().into()));
+        }
+        record_button(ui, front);
+    });
     ui.label("Config (RON)");
     ui.text_edit_singleline(&mut state.config_path);
     ui.horizontal(|ui| {

@@ -21,12 +21,14 @@ mod inspector;
 mod learning;
 mod match_section;
 mod plots;
+mod replay;
 mod weights;
 use files::*;
 use inspector::*;
 use learning::*;
 use match_section::*;
 use plots::*;
+use replay::*;
 use weights::*;
 
 /// Team sizes the panel offers.
@@ -48,6 +50,11 @@ pub struct PanelState {
         allow(dead_code, reason = "no paths in the browser")
     )]
     policy_paths: [String; 2],
+    #[cfg_attr(
+        target_arch = "wasm32",
+        allow(dead_code, reason = "no paths in the browser")
+    )]
+    replay_path: String,
     seed_text: String,
     /// The selection of the last frame; `None` before the first.
     inspected: Option<Option<RobotId>>,
@@ -60,6 +67,7 @@ impl Default for PanelState {
         PanelState {
             config_path: "aspl-soccer.ron".into(),
             policy_paths: POLICY_FILES.0.map(Into::into),
+            replay_path: crate::front::DEFAULT_REPLAY_PATH.into(),
             seed_text: String::new(),
             inspected: None,
             revealing: false,
@@ -110,6 +118,14 @@ fn panel(
         &stats,
         &cache,
     );
+    // A finished recording goes to the panel's replay path (the browser downloads it).
+    #[cfg(not(target_arch = "wasm32"))]
+    if let Some(r) = front.recorded.take() {
+        let path = std::path::PathBuf::from(&state.replay_path);
+        let n = r.frames.len();
+        let saved = r.save(&path);
+        front.report(saved.map(|()| format!("saved {n} recorded cycles to {}", path.display())));
+    }
     if (width.0 - w).abs() > 0.5 {
         width.0 = w;
     }
@@ -144,6 +160,18 @@ fn draw_panel(
         .show(root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 header(ui, front, stats, help);
+                if front.replay.is_some() {
+                    egui::CollapsingHeader::new("Replay")
+                        .default_open(true)
+                        .show(ui, |ui| replay_section(ui, front));
+                    egui::CollapsingHeader::new("Overlays")
+                        .default_open(false)
+                        .show(ui, |ui| overlay_section(ui, overlays));
+                    egui::CollapsingHeader::new("Files")
+                        .default_open(false)
+                        .show(ui, |ui| files_section(ui, front, state));
+                    return;
+                }
                 egui::CollapsingHeader::new("Match")
                     .default_open(true)
                     .show(ui, |ui| match_section(ui, front, state));
