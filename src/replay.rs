@@ -670,7 +670,7 @@ mod tests {
 
     #[test]
     fn poses_keep_millimetres_and_milliradians() {
-        let p = Pose::new(Vec2::new(1.0996, -0.0004), -3.14159, 3, 80);
+        let p = Pose::new(Vec2::new(1.0996, -0.0004), -std::f32::consts::PI, 3, 80);
         assert_eq!((p.x, p.y, p.heading), (1100, 0, -3142));
         assert!((p.pos() - Vec2::new(1.1, 0.0)).length() < 1e-6);
         assert_eq!(to_mm(100.0), i16::MAX);
@@ -728,7 +728,8 @@ mod tests {
     fn goal_windows_merge_and_stay_inside() {
         let r = replay(30); // goals at frames 6, 13, 20, 27
         assert_eq!(r.goal_windows(3, 1), [4..8, 11..15, 18..22, 25..29]);
-        assert_eq!(r.goal_windows(10, 5), [0..30]);
+        assert_eq!(r.goal_windows(10, 5).first(), Some(&(0..30)));
+        assert_eq!(r.goal_windows(10, 5).len(), 1);
         assert_eq!(r.next_event(6, false), Some(13));
         assert_eq!(r.next_event(27, false), None);
         assert_eq!(r.next_event(0, true), Some(6));

@@ -99,7 +99,7 @@ pub fn select(r: &Replay, opts: &RenderOptions) -> Result<Vec<Range<usize>>, Ren
     let windows = if opts.goals_only {
         r.goal_windows(GOAL_CYCLES_BEFORE, GOAL_CYCLES_AFTER)
     } else {
-        vec![0..r.frames.len()]
+        std::iter::once(0..r.frames.len()).collect()
     };
     let mut out = Vec::new();
     for w in windows {

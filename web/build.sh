@@ -101,6 +101,8 @@ if [ "$opt" = 1 ]; then
 fi
 
 cp web/index.html "$stage/index.html"
+# The demo replay the page links to (?replay=replays/demo.replay.gz).
+cp -r web/replays "$stage/replays"
 # Replace the site one entry at a time (each a rename): the module and the glue (and any
 # JS snippets of the bindings) first, the page that loads them last. A file is replaced by
 # one rename; a folder (the bindings' snippets) is moved aside first.

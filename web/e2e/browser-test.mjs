@@ -6,6 +6,8 @@
 //   - shows the pitch, both teams, the ball and the egui panel (screenshot pixels),
 //   - downloads the config and a policy, loads a config and a policy back (the exported
 //     functions and the real file picker), and names a broken file and an unknown kind,
+//   - opens the demo replay from ?replay=URL, plays it, pauses, steps and jumps to a goal
+//     with the keys, and refuses a broken replay by name,
 //   - shows its own message, not a blank page, without WebGL2 or without the module,
 //   - never logs a console error, a Rust panic or an uncaught exception.
 // It prints the measured figures (first frame, cycles/s, frames/s, module size) as JSON.
@@ -236,6 +238,46 @@ async function main() {
 
     const refused = await page.evaluate(() => { try { window.aspl.save('red'); return ''; } catch (e) { return String(e.message); } });
     check(refused.includes('unknown file kind `red`'), `an unknown kind throws: "${refused}"`);
+
+    // A replay: the demo the page links to, fetched through ?replay=URL, plays; the keys
+    // pause it, step it a frame on and back, and jump to the next goal; a broken replay
+    // picked from the file picker is refused by name.
+    const replayAt = async () => {
+      const [frame, cycle] = ((await body('data-aspl-replay')) || '').split(' ');
+      return { frame: frame ? Number(frame.split('/')[0]) : -1, cycle: Number(cycle) };
+    };
+    await page.goto(`${url}?replay=replays/demo.replay.gz`);
+    await waitFor('the demo replay to open', async () => !!(await body('data-aspl-replay')), 90_000);
+    check(((await body('data-aspl-message')) || '').startsWith('opened replays/demo.replay.gz'),
+      `the demo replay opens: "${await body('data-aspl-message')}"`);
+    const r0 = await replayAt();
+    await sleep(1500);
+    const r1 = await replayAt();
+    check(r1.cycle > r0.cycle, `the replay plays (cycle ${r0.cycle} -> ${r1.cycle})`);
+    await page.mouse.click(300, 400);
+    const press = async (key) => { await page.keyboard.press(key); await sleep(300); };
+    await press('KeyP');
+    const paused = await replayAt();
+    await sleep(700);
+    check((await replayAt()).frame === paused.frame, `P pauses the replay at frame ${paused.frame}`);
+    await press('Period');
+    const on = await replayAt();
+    await press('Comma');
+    await press('Comma');
+    const back = await replayAt();
+    check(on.frame === paused.frame + 1 && back.frame === paused.frame - 1,
+      `. and , step a frame (${paused.frame} -> ${on.frame} -> ${back.frame})`);
+    await press('KeyG');
+    const goal = await replayAt();
+    const goalMessage = (await body('data-aspl-message')) || '';
+    check(goal.frame > back.frame || goalMessage.includes('no goal after'),
+      `G jumps to the next goal (frame ${back.frame} -> ${goal.frame}; "${goalMessage}")`);
+    figures.replay_goal_cycle = goal.cycle;
+    await pick('replay', { name: 'broken.replay.gz', mimeType: 'application/gzip', buffer: Buffer.from('not a replay') });
+    await waitFor('the broken replay to be named', async () =>
+      ((await body('data-aspl-message')) || '').includes('broken.replay.gz'), 20_000);
+    check((await replayAt()).frame === goal.frame,
+      `a broken replay is refused by name and the open one stays: "${await body('data-aspl-message')}"`);
 
     // The page's own messages instead of a blank page: no WebGL2, and a module that
     // cannot be fetched (fresh pages of their own; their console errors are expected).
