@@ -48,21 +48,31 @@ struct AppArgs {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    parse_dims(s, 200, 8192)
+}
+
+fn parse_video_size(s: &str) -> Result<(u32, u32), String> {
+    parse_dims(s, 16, 4096)
+}
+
+/// `WIDTHxHEIGHT`, each side from `min` to `max`.
+fn parse_dims(s: &str, min: u32, max: u32) -> Result<(u32, u32), String> {
     let (w, h) = s
         .split_once('x')
         .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
     let parse = |v: &str| {
         v.parse::<u32>()
             .ok()
-            .filter(|n| (200..=8192).contains(n))
-            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from 200 to 8192"))
+            .filter(|n| (min..=max).contains(n))
+            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from {min} to {max}"))
     };
     Ok((parse(w)?, parse(h)?))
 }
 
+/// Opens the app's window with `options`, or says first why there is no display (winit
+/// panics deep inside the window's construction).
 #[cfg(feature = "gui")]
-fn run_app(a: AppArgs) -> Result<()> {
-    // Without a display winit panics deep inside the window's construction; say why first.
+fn open_window(options: aspl_soccer::app::AppOptions) -> Result<()> {
     #[cfg(target_os = "linux")]
     if let Some(problem) = aspl_soccer::app::display_problem(
         std::env::var_os("DISPLAY").as_deref(),
@@ -70,20 +80,22 @@ fn run_app(a: AppArgs) -> Result<()> {
     ) {
         anyhow::bail!(problem);
     }
-    let speed = a.speed;
-    let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
+    let exit = aspl_soccer::app::run(options);
+    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
+    Ok(())
+}
+
+#[cfg(feature = "gui")]
+fn run_app(a: AppArgs) -> Result<()> {
+    open_window(aspl_soccer::app::AppOptions {
         team_size: a.team_size.map(usize::from),
-        speed,
+        speed: a.speed,
         all_overlays: a.all_overlays,
         frames: a.frames,
         screenshot: a.screenshot,
         size: a.window,
-        problems: Vec::new(),
-        replay: None,
-        replay_url: None,
-    });
-    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
-    Ok(())
+        ..Default::default()
+    })
 }
 
 #[cfg(feature = "gui")]
@@ -96,26 +108,13 @@ fn run_replay(
     // Read it before a window opens: a broken file is a message, not an empty window.
     let replay = aspl_soccer::replay::Replay::load(&file)
         .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-    #[cfg(target_os = "linux")]
-    if let Some(problem) = aspl_soccer::app::display_problem(
-        std::env::var_os("DISPLAY").as_deref(),
-        std::env::var_os("WAYLAND_DISPLAY").as_deref(),
-    ) {
-        anyhow::bail!(problem);
-    }
-    let exit = aspl_soccer::app::run(aspl_soccer::app::AppOptions {
-        team_size: None,
-        speed: None,
-        all_overlays: false,
+    open_window(aspl_soccer::app::AppOptions {
         frames,
         screenshot,
         size: window,
-        problems: Vec::new(),
         replay: Some((file.display().to_string(), replay)),
-        replay_url: None,
-    });
-    anyhow::ensure!(exit.is_success(), "the app stopped with an error");
-    Ok(())
+        ..Default::default()
+    })
 }
 
 #[cfg(not(feature = "gui"))]
@@ -215,19 +214,6 @@ struct RenderArgs {
     /// Frames per second; 10 is real time (a frame per 100 ms cycle).
     #[arg(long, default_value_t = 10)]
     fps: u32,
-}
-
-fn parse_video_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once('x')
-        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
-    let parse = |v: &str| {
-        v.parse::<u32>()
-            .ok()
-            .filter(|n| (16..=4096).contains(n))
-            .ok_or_else(|| format!("`{v}` in `{s}` is not a size from 16 to 4096"))
-    };
-    Ok((parse(w)?, parse(h)?))
 }
 
 fn render(a: RenderArgs) -> Result<()> {

@@ -417,3 +417,34 @@ mod app_model {
         assert!(f.replay.is_some());
     }
 }
+
+#[test]
+fn render_writes_an_mp4_through_ffmpeg_when_it_is_there() {
+    let have = Command::new("ffmpeg")
+        .arg("-version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !have {
+        eprintln!("skipped: no ffmpeg on PATH (the message without it is tested above)");
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let mp4 = d.path().join("game.mp4");
+    let o = cli(&[
+        "render",
+        "tests/data/replay-v1.replay.gz",
+        "--out",
+        mp4.to_str().unwrap(),
+        "--size",
+        "160x120",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bytes = std::fs::read(&mp4).unwrap();
+    assert_eq!(&bytes[4..8], b"ftyp", "an MP4 file");
+    assert!(String::from_utf8_lossy(&o.stdout).contains("120 frames"));
+    assert_eq!(
+        std::fs::read_dir(d.path()).unwrap().count(),
+        1,
+        "no temporary left"
+    );
+}

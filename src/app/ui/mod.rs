@@ -160,48 +160,48 @@ fn draw_panel(
         .show(root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 header(ui, front, stats, help);
-                if front.replay.is_some() {
+                // A replay shows its own controls, the overlays and the files; the live
+                // match's sections wait for it to close.
+                let live = front.replay.is_none();
+                if !live {
                     egui::CollapsingHeader::new("Replay")
                         .default_open(true)
                         .show(ui, |ui| replay_section(ui, front));
-                    egui::CollapsingHeader::new("Overlays")
-                        .default_open(false)
-                        .show(ui, |ui| overlay_section(ui, overlays));
-                    egui::CollapsingHeader::new("Files")
-                        .default_open(false)
-                        .show(ui, |ui| files_section(ui, front, state));
-                    return;
-                }
-                egui::CollapsingHeader::new("Match")
-                    .default_open(true)
-                    .show(ui, |ui| match_section(ui, front, state));
-                // Right below the match, so that what a click selects is in sight.
-                let inspector = egui::CollapsingHeader::new("Robot inspector")
-                    .default_open(true)
-                    .open(state.revealing.then_some(true))
-                    .show(ui, |ui| inspector_section(ui, front));
-                if state.revealing {
-                    // While the body unfolds its rect grows: scroll each frame until it is
-                    // fully open, just enough to show all of it (or its top, if taller).
-                    let mut rect = inspector.header_response.rect;
-                    if let Some(body) = &inspector.body_response {
-                        rect = rect.union(body.rect);
+                } else {
+                    egui::CollapsingHeader::new("Match")
+                        .default_open(true)
+                        .show(ui, |ui| match_section(ui, front, state));
+                    // Right below the match, so that what a click selects is in sight.
+                    let inspector = egui::CollapsingHeader::new("Robot inspector")
+                        .default_open(true)
+                        .open(state.revealing.then_some(true))
+                        .show(ui, |ui| inspector_section(ui, front));
+                    if state.revealing {
+                        // While the body unfolds its rect grows: scroll each frame until it
+                        // is fully open, just enough to show all of it (or its top, if
+                        // taller).
+                        let mut rect = inspector.header_response.rect;
+                        if let Some(body) = &inspector.body_response {
+                            rect = rect.union(body.rect);
+                        }
+                        ui.scroll_to_rect(rect, None);
+                        state.revealing = !inspector.fully_open();
                     }
-                    ui.scroll_to_rect(rect, None);
-                    state.revealing = !inspector.fully_open();
                 }
                 egui::CollapsingHeader::new("Overlays")
                     .default_open(false)
                     .show(ui, |ui| overlay_section(ui, overlays));
-                egui::CollapsingHeader::new("Weights and rule ε")
-                    .default_open(false)
-                    .show(ui, |ui| weights_section(ui, front));
-                egui::CollapsingHeader::new("Learning")
-                    .default_open(false)
-                    .show(ui, |ui| learning_section(ui, front, cache));
-                egui::CollapsingHeader::new("Live plots")
-                    .default_open(true)
-                    .show(ui, |ui| plots_section(ui, front));
+                if live {
+                    egui::CollapsingHeader::new("Weights and rule ε")
+                        .default_open(false)
+                        .show(ui, |ui| weights_section(ui, front));
+                    egui::CollapsingHeader::new("Learning")
+                        .default_open(false)
+                        .show(ui, |ui| learning_section(ui, front, cache));
+                    egui::CollapsingHeader::new("Live plots")
+                        .default_open(true)
+                        .show(ui, |ui| plots_section(ui, front));
+                }
                 egui::CollapsingHeader::new("Files")
                     .default_open(false)
                     .show(ui, |ui| files_section(ui, front, state));
@@ -232,14 +232,26 @@ fn header(ui: &mut egui::Ui, front: &mut Front, stats: &FrameStats, help: &mut H
             format!("{} ({yellow}) Yellow", s.score[Team::Yellow]),
         );
     });
-    ui.label(format!(
-        "game {} · cycle {}/{} · {:.0} cycles/s · {} steps last frame",
-        s.game + 1,
-        s.cycle,
-        cycles,
-        stats.cycles_per_second,
-        stats.last_steps
-    ));
+    match &front.replay {
+        Some(p) => ui.label(format!(
+            "game {} · cycle {}/{} · replay frame {}/{} at {}x{}",
+            s.game + 1,
+            s.cycle,
+            cycles,
+            p.cursor() + 1,
+            p.len(),
+            p.speed,
+            if p.playing { "" } else { " (paused)" }
+        )),
+        None => ui.label(format!(
+            "game {} · cycle {}/{} · {:.0} cycles/s · {} steps last frame",
+            s.game + 1,
+            s.cycle,
+            cycles,
+            stats.cycles_per_second,
+            stats.last_steps
+        )),
+    };
     if let Some(m) = &front.message {
         let color = if m.error {
             egui::Color32::from_rgb(255, 110, 110)
