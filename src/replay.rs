@@ -335,7 +335,7 @@ pub struct ReplayWriter<W: Write> {
 impl<W: Write> ReplayWriter<W> {
     /// Starts a replay with `header`.
     pub fn new(out: W, header: &Header) -> std::io::Result<ReplayWriter<W>> {
-        let mut gz = GzEncoder::new(out, Compression::best());
+        let mut gz = GzEncoder::new(out, Compression::default());
         let line = serde_json::to_string(header).expect("a header always serializes");
         gz.write_all(line.as_bytes())?;
         gz.write_all(b"\n")?;
