@@ -197,6 +197,14 @@ fn broken_replays_are_refused_and_nothing_is_written() {
     let fixture = "tests/data/replay-v1.replay.gz";
     fails(&["render", fixture, "--out", "x.avi"], ".gif or .mp4");
     fails(
+        &["train", "--record", "bogus"],
+        "`bogus` is not a recording plan",
+    );
+    fails(
+        &["eval", "--record", "every:0"],
+        "not a whole number of at least 1",
+    );
+    fails(
         &["render", fixture, "--out", out_s, "--from", "500"],
         "no frame in cycles 500",
     );
