@@ -79,6 +79,45 @@ pub(super) fn plugin(app: &mut App) {
     app.init_resource::<PanelState>();
     // The panel first: the labels and help draw over the space it leaves.
     app.add_systems(EguiPrimaryContextPass, (panel, labels, help).chain());
+    // A new context gets the panel's fonts before its first pass lays out any text.
+    app.add_systems(
+        PreUpdate,
+        install_fonts
+            .after(bevy_egui::EguiPreUpdateSet::InitContexts)
+            .before(bevy_egui::EguiPreUpdateSet::BeginPass),
+    );
+}
+
+fn install_fonts(mut added: Query<&mut bevy_egui::EguiContext, Added<bevy_egui::EguiContext>>) {
+    for mut context in &mut added {
+        context.get_mut().set_fonts(panel_fonts());
+    }
+}
+
+/// The panel's fonts: egui's own text faces, Ubuntu Light (proportional) and Hack
+/// (monospace), each the other's fallback (Hack has the maths signs), without the emoji
+/// fonts egui's `default_fonts` adds, which the panel never shows.
+fn panel_fonts() -> egui::FontDefinitions {
+    use egui::{FontData, FontFamily};
+    let mut fonts = egui::FontDefinitions::empty();
+    for (name, bytes) in [
+        ("Ubuntu-Light", epaint_default_fonts::UBUNTU_LIGHT),
+        ("Hack", epaint_default_fonts::HACK_REGULAR),
+    ] {
+        fonts.font_data.insert(
+            name.into(),
+            std::sync::Arc::new(FontData::from_static(bytes)),
+        );
+    }
+    fonts.families.insert(
+        FontFamily::Proportional,
+        vec!["Ubuntu-Light".into(), "Hack".into()],
+    );
+    fonts.families.insert(
+        FontFamily::Monospace,
+        vec!["Hack".into(), "Ubuntu-Light".into()],
+    );
+    fonts
 }
 
 fn to_egui(c: Color) -> egui::Color32 {
@@ -346,8 +385,11 @@ mod tests {
 
     impl Panel {
         fn new(w: f32, h: f32) -> Panel {
+            let ctx = egui::Context::default();
+            // The app's fonts, as `install_fonts` gives every context before its first pass.
+            ctx.set_fonts(panel_fonts());
             Panel {
-                ctx: egui::Context::default(),
+                ctx,
                 size: egui::vec2(w, h),
                 time: 0.0,
                 front: Front::new(SimConfig::default(), Default::default()).unwrap(),

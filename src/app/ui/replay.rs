@@ -37,10 +37,10 @@ pub(super) fn replay_section(ui: &mut egui::Ui, front: &mut Front) {
         if ui.button(if playing { "Pause" } else { "Play" }).clicked() {
             front.apply(UiAction::SetPaused(playing));
         }
-        if ui.button("◀ frame").clicked() {
+        if ui.button("< frame").clicked() {
             front.apply(UiAction::StepBack);
         }
-        if ui.button("frame ▶").clicked() {
+        if ui.button("frame >").clicked() {
             front.apply(UiAction::StepCycle);
         }
         egui::ComboBox::from_id_salt("replay speed")
@@ -61,13 +61,13 @@ pub(super) fn replay_section(ui: &mut egui::Ui, front: &mut Front) {
         front.apply(UiAction::SeekReplay(at));
     }
     ui.horizontal(|ui| {
-        if ui.button("◀ goal").clicked() {
+        if ui.button("< goal").clicked() {
             front.apply(UiAction::PreviousGoal);
         }
-        if ui.button("goal ▶").clicked() {
+        if ui.button("goal >").clicked() {
             front.apply(UiAction::NextGoal);
         }
-        if ui.button("goal or shot ▶").clicked() {
+        if ui.button("goal or shot >").clicked() {
             front.apply(UiAction::NextShot);
         }
         if ui.button("Close replay").clicked() {
