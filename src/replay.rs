@@ -571,6 +571,27 @@ impl Replay {
             .find(|&i| self.frames[i].has_goal() || (shots && self.frames[i].has_shot()))
     }
 
+    /// Where the ball's trail ending at frame `i` begins, `max` frames long at most: it does
+    /// not reach back past the end of a trial (the kick-off after it moves the ball) nor over
+    /// a gap in the cycles (a goals replay).
+    pub fn trail_start(&self, i: usize, max: usize) -> usize {
+        let f = &self.frames;
+        let ends_trial = |f: &Frame| {
+            f.events
+                .iter()
+                .any(|e| matches!(e, Event::Goal(_) | Event::TimeOut))
+        };
+        let mut from = i;
+        while from > 0
+            && i - from + 1 < max
+            && f[from - 1].cycle + 1 == f[from].cycle
+            && !ends_trial(&f[from - 1])
+        {
+            from -= 1;
+        }
+        from
+    }
+
     /// The frame indices around each goal: `before` frames up to and including the goal's
     /// and `after` past it, merged where they overlap, in order.
     pub fn goal_windows(&self, before: u32, after: u32) -> Vec<std::ops::Range<usize>> {

@@ -158,12 +158,12 @@ pub fn marks(header: &replay::Header, frame: &replay::Frame) -> Vec<RobotMark> {
         .collect()
 }
 
-/// Draws frame `i` of `r` (with the ball's trail from `since` on) into `canvas`.
-pub fn draw(canvas: &mut Canvas, r: &Replay, i: usize, since: usize) {
+/// Draws frame `i` of `r`, with the ball's trail ([`Replay::trail_start`]), into `canvas`.
+pub fn draw(canvas: &mut Canvas, r: &Replay, i: usize) {
     let pitch = PitchShape::from(&r.header.config.pitch());
     let f = &r.frames[i];
     let robots = marks(&r.header, f);
-    let trail: Vec<[f32; 2]> = r.frames[since.max(i.saturating_sub(TRAIL_CYCLES))..=i]
+    let trail: Vec<[f32; 2]> = r.frames[r.trail_start(i, TRAIL_CYCLES)..=i]
         .iter()
         .map(|f| f.ball_pos().into())
         .collect();
@@ -211,9 +211,7 @@ pub fn render(path: &Path, opts: &RenderOptions) -> Result<Rendered, RenderError
     })?;
     let runs = select(&r, opts)?;
     let mut canvas = Canvas::new(w, h).map_err(|e| RenderError::Invalid(e.to_string()))?;
-    let order = runs
-        .iter()
-        .flat_map(|run| run.clone().map(move |i| (i, run.start)));
+    let order = runs.iter().flat_map(|run| run.clone());
     let frames = runs.iter().map(|run| run.len()).sum();
     let cycles = (
         r.frames[runs[0].start].cycle,
@@ -222,8 +220,8 @@ pub fn render(path: &Path, opts: &RenderOptions) -> Result<Rendered, RenderError
     let bytes = match container {
         Container::Gif => {
             let mut gif = GifWriter::new(w, h, opts.fps)?;
-            for (i, since) in order {
-                draw(&mut canvas, &r, i, since);
+            for i in order {
+                draw(&mut canvas, &r, i);
                 gif.frame(&canvas)?;
             }
             let bytes = gif.finish()?;
@@ -232,8 +230,8 @@ pub fn render(path: &Path, opts: &RenderOptions) -> Result<Rendered, RenderError
         }
         Container::Mp4 => mp4(&opts.out, w, h, opts.fps, |out| {
             let mut rgb = Vec::new();
-            for (i, since) in order {
-                draw(&mut canvas, &r, i, since);
+            for i in order {
+                draw(&mut canvas, &r, i);
                 canvas.rgb_into(&mut rgb);
                 out.write_all(&rgb)?;
             }

@@ -456,3 +456,23 @@ fn render_writes_an_mp4_through_ffmpeg_when_it_is_there() {
         "no temporary left"
     );
 }
+
+#[test]
+fn the_replay_trail_stops_at_a_trial_end() {
+    use aspl_soccer::front::Player;
+    let r = Replay::load(Path::new("tests/data/replay-v1.replay.gz")).unwrap();
+    let goal = r.frames.iter().position(|f| f.has_goal()).unwrap();
+    let mut p = Player::new("fixture".into(), r);
+    p.seek(goal);
+    assert!(p.trail().len() > 1, "up to the goal, the trial's trail");
+    p.seek(goal + 1);
+    assert_eq!(
+        p.trail().len(),
+        1,
+        "after the goal, only the kick-off's ball"
+    );
+    p.seek(goal + 5);
+    assert_eq!(p.trail().len(), 5);
+    p.seek(goal + 40);
+    assert_eq!(p.trail().len(), 20, "2 s at most");
+}

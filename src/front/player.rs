@@ -193,19 +193,11 @@ impl Player {
         self.frame().ball_pos()
     }
 
-    /// The ball's positions over the last 2 s up to the cursor, oldest first; a trail does
-    /// not reach back over a kick-off or a gap in the frames (a goals replay).
+    /// The ball's positions over the last 2 s up to the cursor, oldest first
+    /// ([`Replay::trail_start`]).
     pub fn trail(&self) -> Vec<Vec2> {
-        let frames = &self.replay.frames;
-        let mut from = self.cursor;
-        while from > 0
-            && self.cursor - from < TRAIL_FRAMES
-            && frames[from - 1].cycle + 1 == frames[from].cycle
-            && !frames[from].events.contains(&Event::KickOff)
-        {
-            from -= 1;
-        }
-        frames[from..=self.cursor]
+        let from = self.replay.trail_start(self.cursor, TRAIL_FRAMES);
+        self.replay.frames[from..=self.cursor]
             .iter()
             .map(Frame::ball_pos)
             .collect()
