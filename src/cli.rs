@@ -52,7 +52,8 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn parse_video_size(s: &str) -> Result<(u32, u32), String> {
-    parse_dims(s, 16, 4096)
+    use aspl_soccer::video::{MAX_SIDE, MIN_SIDE};
+    parse_dims(s, MIN_SIDE, MAX_SIDE)
 }
 
 /// `WIDTHxHEIGHT`, each side from `min` to `max`.
@@ -100,36 +101,32 @@ fn run_app(a: AppArgs) -> Result<()> {
 
 #[cfg(feature = "gui")]
 fn run_replay(
-    file: PathBuf,
+    name: String,
+    replay: aspl_soccer::replay::Replay,
     window: Option<(u32, u32)>,
     frames: Option<u32>,
     screenshot: Option<PathBuf>,
 ) -> Result<()> {
-    // Read it before a window opens: a broken file is a message, not an empty window.
-    let replay = aspl_soccer::replay::Replay::load(&file)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
     open_window(aspl_soccer::app::AppOptions {
         frames,
         screenshot,
         size: window,
-        replay: Some((file.display().to_string(), replay)),
+        replay: Some((name, replay)),
         ..Default::default()
     })
 }
 
 #[cfg(not(feature = "gui"))]
 fn run_replay(
-    file: PathBuf,
+    name: String,
+    _: aspl_soccer::replay::Replay,
     _: Option<(u32, u32)>,
     _: Option<u32>,
     _: Option<PathBuf>,
 ) -> Result<()> {
-    aspl_soccer::replay::Replay::load(&file)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
     anyhow::bail!(
         "this build has no desktop app (built without the `gui` feature); \
-         `aspl-soccer render {} --out game.gif` draws the replay without one",
-        file.display()
+         `aspl-soccer render {name} --out game.gif` draws the replay without one"
     )
 }
 
@@ -385,7 +382,18 @@ fn real_main() -> Result<()> {
             window,
             frames,
             screenshot,
-        } => run_replay(file, window, frames, screenshot)?,
+        } => {
+            // Read it before a window opens: a broken file is a message, not an empty window.
+            let replay = aspl_soccer::replay::Replay::load(&file)
+                .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+            run_replay(
+                file.display().to_string(),
+                replay,
+                window,
+                frames,
+                screenshot,
+            )?;
+        }
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
         Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
         Command::Bench {

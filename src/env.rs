@@ -1175,16 +1175,13 @@ impl Env {
     /// rings, the ball).
     pub fn draw(&mut self, canvas: &mut crate::raster::Canvas) {
         use crate::logic::pitch::{BALL_RADIUS_M, ROBOT_SIZE_M};
-        use crate::raster::{Frame, PitchShape, RobotMark, Side};
+        use crate::raster::{Frame, PitchShape, RobotMark};
         let pitch = self.spec.config.pitch();
         let (robots, ball) = self.bodies();
         let marks: Vec<RobotMark> = robots
             .iter()
             .map(|(id, b, level)| RobotMark {
-                side: match id.team {
-                    Team::Blue => Side::Blue,
-                    Team::Yellow => Side::Yellow,
-                },
+                side: id.team.into(),
                 pos: b.pos.into(),
                 heading: b.heading,
                 level: Some(level.index() as u8),

@@ -527,11 +527,8 @@ impl Front {
             },
             UiAction::OpenReplayBytes(name, bytes) => self.open_replay(name, &bytes),
             UiAction::CloseReplay => {
-                if self.replay.take().is_some() {
-                    self.selected = self.selected.filter(|id| {
-                        id.number as usize <= self.session.config().team(id.team).size
-                    });
-                }
+                self.replay = None;
+                self.fit_selection();
             }
             UiAction::SeekReplay(i) => {
                 if let Some(r) = &mut self.replay {
@@ -612,17 +609,8 @@ impl Front {
             ),
             error: false,
         });
-        let size = |t: Team| r.header.config.team(t).size;
-        self.selected = self
-            .selected
-            .filter(|id| usize::from(id.number) <= size(id.team))
-            .or_else(|| {
-                (size(Team::Blue) > 0).then_some(RobotId {
-                    team: Team::Blue,
-                    number: 1,
-                })
-            });
         self.replay = Some(Player::new(name, r));
+        self.fit_selection();
     }
 
     /// Ends a recording: the frames of the game it began in become a replay, saved to `path`
@@ -636,44 +624,18 @@ impl Front {
         if let Some(cut) = frames.windows(2).position(|w| w[1].cycle <= w[0].cycle) {
             frames.truncate(cut + 1);
         }
-        let Some(last) = frames.last() else {
+        if frames.is_empty() {
             self.fail("nothing was recorded yet (no decision cycle ran)".into());
             return;
-        };
-        let mut score = last.score;
-        let mut trials = 0;
-        for e in frames.iter().flat_map(|f| &f.events) {
-            trials += u32::from(matches!(
-                e,
-                crate::replay::Event::Goal(_) | crate::replay::Event::TimeOut
-            ));
         }
-        for e in &last.events {
-            if let crate::replay::Event::Goal(t) = e {
-                score[t.index()] += 1;
-            }
-        }
-        let c = self.session.config().clone();
-        let teams = PerTeam::from_fn(|t| crate::replay::TeamInfo {
-            kind: c.team(t).kind,
-            size: c.team(t).size,
-            learning: self.session.learning(t),
-            policy: self.session.policies()[t]
+        let c = self.session.config();
+        let teams = PerTeam::from_fn(|t| {
+            let tables = self.session.policies()[t]
                 .as_ref()
-                .map(|p| crate::replay::Provenance {
-                    source: "the app".into(),
-                    games_trained: p.games_trained,
-                }),
+                .map(|p| ("the app".to_string(), p.games_trained));
+            crate::replay::TeamInfo::of(c, t, self.session.learning(t), tables)
         });
-        let replay = crate::replay::Replay {
-            header: crate::replay::Header::new(&c, game, teams, crate::replay::Kept::Game),
-            end: crate::replay::End {
-                cycles: last.cycle + 1,
-                score,
-                trials,
-            },
-            frames,
-        };
+        let replay = crate::replay::Replay::of_game(c, game, teams, frames);
         let n = replay.frames.len();
         match path {
             Some(path) => {
@@ -798,6 +760,18 @@ impl Front {
         (self.config().team(team).size > 0).then_some(RobotId { team, number: 1 })
     }
 
+    /// Keeps the selection if that robot is on the pitch shown (a replay's, or the match's),
+    /// else selects Blue's first robot.
+    fn fit_selection(&mut self) {
+        let c = self.config();
+        if self
+            .selected
+            .is_none_or(|id| usize::from(id.number) > c.team(id.team).size)
+        {
+            self.selected = self.first_robot(Team::Blue);
+        }
+    }
+
     /// Shows a failure in the panel.
     pub fn fail(&mut self, text: String) {
         self.message = Some(Message { text, error: true });
@@ -912,10 +886,7 @@ impl Front {
                 for t in Team::BOTH {
                     self.session.set_learning(t, learning[t]);
                 }
-                let size = |t: Team| self.config().team(t).size as u8;
-                if self.selected.is_none_or(|id| id.number > size(id.team)) {
-                    self.selected = self.first_robot(Team::Blue);
-                }
+                self.fit_selection();
                 self.clear_error();
                 true
             }

@@ -1,7 +1,7 @@
 //! A CPU rasteriser of one top-down match frame into an RGB(A) byte buffer, on tiny-skia:
 //! the pitch to scale with its goal pockets and markings, the robots as rotated squares with a
 //! heading mark and an optional level ring, the ball and its trail. No GPU and no window; it
-//! depends on tiny-skia and std only (and knows the crate's `Pitch` to take its shape).
+//! depends on tiny-skia and std only (and knows the crate's `Pitch` and `Team` to take a shape and a colour).
 //!
 //! Coordinates are pitch metres, origin at the centre spot, +x towards the goal Blue attacks
 //! (drawn on the right), +y up. Image rows run downwards, so y is flipped.
@@ -119,6 +119,15 @@ impl From<&crate::logic::pitch::Pitch> for PitchShape {
             width_m: p.width_m,
             goal_width_m: p.goal_width_m,
             goal_depth_m: p.goal_depth_m,
+        }
+    }
+}
+
+impl From<crate::logic::team::Team> for Side {
+    fn from(t: crate::logic::team::Team) -> Side {
+        match t {
+            crate::logic::team::Team::Blue => Side::Blue,
+            crate::logic::team::Team::Yellow => Side::Yellow,
         }
     }
 }

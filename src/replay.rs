@@ -44,6 +44,10 @@ pub const FORMAT: &str = "aspl-soccer-replay";
 pub const VERSION: u32 = 1;
 /// The end of a replay file's name.
 pub const EXTENSION: &str = "replay.gz";
+/// Cycles a goals replay keeps before each goal (10 s), the goal's own included.
+pub const GOAL_CYCLES_BEFORE: u32 = 100;
+/// Cycles a goals replay keeps after each goal (1 s).
+pub const GOAL_CYCLES_AFTER: u32 = 10;
 /// The largest record accepted (a frame of 22 robots with many events is under 1 KB).
 const MAX_RECORD: u32 = 1 << 20;
 
@@ -68,6 +72,27 @@ pub struct TeamInfo {
     pub learning: bool,
     /// Its tables' provenance (`None` for kinds without tables).
     pub policy: Option<Provenance>,
+}
+
+impl TeamInfo {
+    /// Team `team` of `config`, learning or not, with tables from `tables` = (source, games
+    /// trained when the game began), `None` for a kind without tables.
+    pub fn of(
+        config: &SimConfig,
+        team: Team,
+        learning: bool,
+        tables: Option<(String, u64)>,
+    ) -> TeamInfo {
+        TeamInfo {
+            kind: config.team(team).kind,
+            size: config.team(team).size,
+            learning,
+            policy: tables.map(|(source, games_trained)| Provenance {
+                source,
+                games_trained,
+            }),
+        }
+    }
 }
 
 /// What a replay keeps.
@@ -278,6 +303,32 @@ pub struct End {
     pub score: [u16; 2],
     /// Trials played.
     pub trials: u32,
+}
+
+impl End {
+    /// How recorded `frames` end: the last cycle, its score with its own goals, and the
+    /// trials that ended while recording (a whole game's frames: the game's end).
+    pub fn of(frames: &[Frame]) -> End {
+        let Some(last) = frames.last() else {
+            return End::default();
+        };
+        let mut score = last.score;
+        for e in &last.events {
+            if let Event::Goal(t) = e {
+                score[t.index()] = score[t.index()].saturating_add(1);
+            }
+        }
+        let trials = frames
+            .iter()
+            .flat_map(|f| &f.events)
+            .filter(|e| matches!(e, Event::Goal(_) | Event::TimeOut))
+            .count() as u32;
+        End {
+            cycles: last.cycle + 1,
+            score,
+            trials,
+        }
+    }
 }
 
 /// One record after the header.
@@ -530,6 +581,41 @@ pub struct Replay {
 }
 
 impl Replay {
+    /// Recorded `frames` of game `game` of `config` as a replay of the current version, the
+    /// end taken from the frames ([`End::of`]).
+    pub fn of_game(
+        config: &SimConfig,
+        game: u32,
+        teams: PerTeam<TeamInfo>,
+        frames: Vec<Frame>,
+    ) -> Replay {
+        Replay {
+            header: Header::new(config, game, teams, Kept::Game),
+            end: End::of(&frames),
+            frames,
+        }
+    }
+
+    /// Only the frames around each goal ([`Replay::goal_windows`]); `None` without a goal.
+    pub fn goals_only(self, before: u32, after: u32) -> Option<Replay> {
+        let windows = self.goal_windows(before, after);
+        if windows.is_empty() {
+            return None;
+        }
+        let frames = windows
+            .into_iter()
+            .flat_map(|w| self.frames[w].to_vec())
+            .collect();
+        Some(Replay {
+            header: Header {
+                kept: Kept::Goals { before, after },
+                ..self.header
+            },
+            frames,
+            end: self.end,
+        })
+    }
+
     /// Reads a whole replay; a truncated or damaged one is an error.
     pub fn read(input: impl Read) -> Result<Replay, ReplayError> {
         let mut reader = ReplayReader::new(input)?;

@@ -116,11 +116,6 @@ pub struct RunOptions {
 
 /// The folder of a run's replays.
 pub const REPLAY_DIR: &str = "replays";
-/// Cycles a goal replay keeps before each goal (10 s), the goal's own included.
-pub const GOAL_CYCLES_BEFORE: u32 = 100;
-/// Cycles a goal replay keeps after each goal (1 s).
-pub const GOAL_CYCLES_AFTER: u32 = 10;
-
 /// Which games a run records (`--record`), each as `replays/game-NNNNNN.replay.gz`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RecordPlan {
@@ -172,7 +167,8 @@ impl std::str::FromStr for RecordPlan {
     }
 }
 
-/// Writes game `game`'s replay (its frames as `session` recorded them) into `out/replays/`.
+/// Writes game `game`'s replay (its frames as `session` recorded them) into `out/replays/`;
+/// `started` is each team's games trained when the game began.
 fn save_replay(
     opts: &RunOptions,
     session: &Session,
@@ -180,57 +176,26 @@ fn save_replay(
     frames: Vec<replay::Frame>,
     started: &PerTeam<Option<u64>>,
 ) -> Result<(), RunError> {
-    let c = &opts.config;
-    let report = session.log().last().expect("a game just ended");
-    let teams = PerTeam::from_fn(|t| replay::TeamInfo {
-        kind: c.team(t).kind,
-        size: c.team(t).size,
-        learning: session.learning(t),
-        policy: started[t].map(|games_trained| replay::Provenance {
-            source: opts.load[t]
-                .as_ref()
-                .map_or_else(|| "fresh".to_string(), |p| p.display().to_string()),
-            games_trained,
-        }),
-    });
-    let clock = session.clock();
-    let end = replay::End {
-        cycles: report.cycles,
-        score: clock.score.0.map(|g| g.min(u32::from(u16::MAX)) as u16),
-        trials: clock.trials,
+    let source = |t: Team| {
+        opts.load[t]
+            .as_ref()
+            .map_or_else(|| "fresh".to_string(), |p| p.display().to_string())
     };
-    let (kept, frames, name) = if opts.record == RecordPlan::Goals {
-        let windows = replay::goal_windows(&frames, GOAL_CYCLES_BEFORE, GOAL_CYCLES_AFTER);
-        if windows.is_empty() {
+    let teams = PerTeam::from_fn(|t| {
+        let tables = started[t].map(|games| (source(t), games));
+        replay::TeamInfo::of(&opts.config, t, session.learning(t), tables)
+    });
+    let r = replay::Replay::of_game(&opts.config, game, teams, frames);
+    let (r, name) = if opts.record == RecordPlan::Goals {
+        let Some(r) = r.goals_only(replay::GOAL_CYCLES_BEFORE, replay::GOAL_CYCLES_AFTER) else {
             return Ok(());
-        }
-        let kept = windows
-            .into_iter()
-            .flat_map(|w| frames[w].to_vec())
-            .collect();
-        let k = replay::Kept::Goals {
-            before: GOAL_CYCLES_BEFORE,
-            after: GOAL_CYCLES_AFTER,
         };
-        (
-            k,
-            kept,
-            format!("game-{game:06}-goals.{}", replay::EXTENSION),
-        )
+        (r, format!("game-{game:06}-goals.{}", replay::EXTENSION))
     } else {
-        (
-            replay::Kept::Game,
-            frames,
-            format!("game-{game:06}.{}", replay::EXTENSION),
-        )
+        (r, format!("game-{game:06}.{}", replay::EXTENSION))
     };
     let dir = opts.out.join(REPLAY_DIR);
     fs::create_dir_all(&dir).map_err(FileError::of("cannot create", &dir))?;
-    let r = replay::Replay {
-        header: replay::Header::new(c, game, teams, kept),
-        frames,
-        end,
-    };
     r.save(&dir.join(name))
         .map_err(|e| RunError::Invalid(e.to_string()))
 }

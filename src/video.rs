@@ -16,10 +16,13 @@ use thiserror::Error;
 
 use crate::files::{FileError, write_atomic};
 use crate::logic::pitch::{BALL_RADIUS_M, ROBOT_SIZE_M};
-use crate::logic::team::Team;
-use crate::raster::{Canvas, FILL_RGB, Frame, PitchShape, RobotMark, Side};
+use crate::raster::{Canvas, FILL_RGB, Frame, PitchShape, RobotMark};
 use crate::replay::{self, Replay, ReplayError};
-use crate::run::{GOAL_CYCLES_AFTER, GOAL_CYCLES_BEFORE};
+
+/// The smallest frame side, pixels.
+pub const MIN_SIDE: u32 = 16;
+/// The largest frame side, pixels (the rasteriser's).
+pub const MAX_SIDE: u32 = crate::raster::MAX_SIDE;
 
 /// Cycles of the ball's trail drawn behind it (1 s).
 const TRAIL_CYCLES: usize = 10;
@@ -97,7 +100,7 @@ pub fn select(r: &Replay, opts: &RenderOptions) -> Result<Vec<Range<usize>>, Ren
         )));
     }
     let windows = if opts.goals_only {
-        r.goal_windows(GOAL_CYCLES_BEFORE, GOAL_CYCLES_AFTER)
+        r.goal_windows(replay::GOAL_CYCLES_BEFORE, replay::GOAL_CYCLES_AFTER)
     } else {
         std::iter::once(0..r.frames.len()).collect()
     };
@@ -146,10 +149,7 @@ pub fn marks(header: &replay::Header, frame: &replay::Frame) -> Vec<RobotMark> {
         .iter()
         .zip(&frame.robots)
         .map(|(id, p)| RobotMark {
-            side: match id.team {
-                Team::Blue => Side::Blue,
-                Team::Yellow => Side::Yellow,
-            },
+            side: id.team.into(),
             pos: p.pos().into(),
             heading: p.heading_rad(),
             level: Some(p.level),
@@ -189,9 +189,10 @@ pub fn render(path: &Path, opts: &RenderOptions) -> Result<Rendered, RenderError
         }
     };
     let (w, h) = opts.size;
-    if !(16..=4096).contains(&w) || !(16..=4096).contains(&h) {
+    let sides = MIN_SIDE..=MAX_SIDE;
+    if !sides.contains(&w) || !sides.contains(&h) {
         return Err(RenderError::Invalid(format!(
-            "--size {w}x{h}: each side must be 16 to 4096 pixels"
+            "--size {w}x{h}: each side must be {MIN_SIDE} to {MAX_SIDE} pixels"
         )));
     }
     if container == Container::Mp4 && (w % 2 == 1 || h % 2 == 1) {

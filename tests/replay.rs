@@ -44,6 +44,14 @@ fn a_recorded_game_is_the_live_game_cycle_by_cycle() {
         .count() as u32;
     let kicked = report.stats.teams[Team::Blue].kicks + report.stats.teams[Team::Yellow].kicks;
     assert_eq!(kicks, kicked, "every kick is an event");
+    // The end derived from the frames is the game's.
+    let end = aspl_soccer::replay::End::of(&frames);
+    assert_eq!(end.cycles, report.cycles);
+    assert_eq!(
+        end.score,
+        [Team::Blue, Team::Yellow].map(|t| report.stats.teams[t].goals as u16)
+    );
+    assert_eq!(end.trials, recorded.clock().trials);
 
     // The same seed again, unrecorded and looked at after every physics step.
     let mut live = Session::new(c, PerTeam::new(None, None), Learning::run(4)).unwrap();

@@ -22,7 +22,8 @@ pub(super) struct Recorder {
     robots: Vec<(RobotId, Pose)>,
 }
 
-type RobotQuery<'w, 's> = QueryState<(&'w Robot, &'w Transform, &'w AsplLevel, &'w ChosenAction)>;
+type RobotQuery<'w> = QueryState<(&'w Robot, &'w Transform, &'w AsplLevel, &'w ChosenAction)>;
+type BallQuery<'w> = QueryState<&'w Transform, With<Ball>>;
 
 impl Recorder {
     /// A recorder whose first step kicks off when `kick_off_next`.
@@ -33,8 +34,13 @@ impl Recorder {
         }
     }
 
-    /// Looks at the step that just ran.
-    pub(super) fn after_step(&mut self, world: &mut World, robots: &mut RobotQuery) {
+    /// Looks at the step that just ran (with the stepping loop's own query states).
+    pub(super) fn after_step(
+        &mut self,
+        world: &mut World,
+        robots: &mut RobotQuery,
+        ball: &mut BallQuery,
+    ) {
         let state = world.resource::<MatchState>();
         if state.decision_step {
             let spc = u64::from(world.resource::<super::MatchConfig>().steps_per_cycle);
@@ -52,7 +58,6 @@ impl Recorder {
                     )
                 }));
             self.robots.sort_by_key(|(id, _)| *id);
-            let mut ball = world.query_filtered::<&Transform, With<Ball>>();
             let at = ball
                 .single(world)
                 .map_or(Vec2::ZERO, |t| t.translation.truncate());

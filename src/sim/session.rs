@@ -300,7 +300,7 @@ impl Session {
                 schedule.run(world);
                 done += 1;
                 if let (Some(r), Some(q)) = (recorder.as_mut(), recorded.as_mut()) {
-                    r.after_step(world, q);
+                    r.after_step(world, q, &mut ball);
                 }
                 if let Some(f) = on_step.as_mut() {
                     let at = ball

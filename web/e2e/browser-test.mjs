@@ -269,9 +269,8 @@ async function main() {
       `. and , step a frame (${paused.frame} -> ${on.frame} -> ${back.frame})`);
     await press('KeyG');
     const goal = await replayAt();
-    const goalMessage = (await body('data-aspl-message')) || '';
-    check(goal.frame > back.frame || goalMessage.includes('no goal after'),
-      `G jumps to the next goal (frame ${back.frame} -> ${goal.frame}; "${goalMessage}")`);
+    // The demo's first goal is long after the first seconds the test watched.
+    check(goal.frame > back.frame + 1, `G jumps to the next goal (frame ${back.frame} -> ${goal.frame})`);
     figures.replay_goal_cycle = goal.cycle;
     await pick('replay', { name: 'broken.replay.gz', mimeType: 'application/gzip', buffer: Buffer.from('not a replay') });
     await waitFor('the broken replay to be named', async () =>
