@@ -32,15 +32,7 @@ impl BenchRow {
 
 /// Full simulation: `games` games of `cycles` cycles, ASPL against pure Q, both learning.
 pub fn sim_cycles_per_second(team_size: usize, games: u32, cycles: u32, seed: u64) -> f64 {
-    let mut c = SimConfig {
-        seed,
-        cycles_per_game: cycles,
-        ..SimConfig::default()
-    };
-    c.blue.size = team_size;
-    c.yellow.size = team_size;
-    c.blue.kind = TeamKind::Aspl;
-    c.yellow.kind = TeamKind::Q;
+    let c = SimConfig::matchup(team_size, TeamKind::Aspl, TeamKind::Q, cycles, seed);
     let mut session = Session::new(c, PerTeam::new(None, None), Learning::run(games))
         .expect("the bench config is valid");
     let start = Instant::now();

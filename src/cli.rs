@@ -165,6 +165,26 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         repeats: u32,
     },
+    /// Play a short seeded match of two learning teams and print its fingerprint (JSON): a
+    /// hash of every cycle's exact state and of the tables. The browser build gives the same
+    /// for the same arguments (README, "Determinism").
+    Fingerprint {
+        /// Robots per team.
+        #[arg(long, default_value_t = 3)]
+        team_size: usize,
+        /// Games to play (ASPL against pure Q, both learning from empty tables).
+        #[arg(long, default_value_t = aspl_soccer::sim::DEFAULT_FINGERPRINT_GAMES)]
+        games: u32,
+        /// Decision cycles per game.
+        #[arg(long, default_value_t = aspl_soccer::sim::DEFAULT_FINGERPRINT_CYCLES)]
+        cycles: u32,
+        /// The match's seed.
+        #[arg(long, default_value_t = 2026)]
+        seed: u64,
+        /// A checkpoint (the hash so far) every this many cycles.
+        #[arg(long, default_value_t = 100)]
+        every: u32,
+    },
     /// Reproduce the paper: one training run per (team size, seed), in parallel, then the report.
     Experiment(experiment::cli::ExperimentArgs),
     /// Combine the folders of an experiment's shards into one, then write the report.
@@ -396,6 +416,20 @@ fn real_main() -> Result<()> {
         }
         Command::Config { check: None } => print!("{DEFAULT_CONFIG_RON}"),
         Command::Config { check: Some(p) } => println!("{}", load_config(&p)?.to_ron()),
+        Command::Fingerprint {
+            team_size,
+            games,
+            cycles,
+            seed,
+            every,
+        } => {
+            let mut plan = aspl_soccer::sim::FingerprintPlan::standard(team_size, seed);
+            plan.config.cycles_per_game = cycles;
+            plan.games = games;
+            plan.every = every;
+            let f = aspl_soccer::sim::Fingerprint::of(&plan)?;
+            println!("{}", serde_json::to_string_pretty(&f)?);
+        }
         Command::Bench {
             sizes,
             games,

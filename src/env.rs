@@ -15,7 +15,7 @@
 
 use std::sync::{Arc, Mutex, mpsc};
 
-use bevy::math::Vec2;
+use bevy::math::{Vec2, ops};
 
 use crate::logic::aspl::{LEVELS, Level, SUBSPACE};
 use crate::logic::config::{SimConfig, TeamKind};
@@ -669,8 +669,8 @@ impl Env {
             for v in [
                 b.pos.x,
                 b.pos.y,
-                b.heading.cos(),
-                b.heading.sin(),
+                ops::cos(b.heading),
+                ops::sin(b.heading),
                 b.velocity.x,
                 b.velocity.y,
                 b.spin,

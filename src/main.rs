@@ -44,6 +44,26 @@ mod page_api {
         Ok(())
     }
 
+    /// Plays a short seeded match headless, in the page, and returns its fingerprint (JSON):
+    /// the same as `aspl-soccer fingerprint --team-size N --games G --cycles C --seed S
+    /// --every E` natively when both builds play the same bits.
+    #[wasm_bindgen]
+    pub fn fingerprint(
+        team_size: usize,
+        games: u32,
+        cycles: u32,
+        seed: u32,
+        every: u32,
+    ) -> Result<String, JsError> {
+        use aspl_soccer::sim::{Fingerprint, FingerprintPlan};
+        let mut plan = FingerprintPlan::standard(team_size, u64::from(seed));
+        plan.config.cycles_per_game = cycles;
+        plan.games = games;
+        plan.every = every;
+        let f = Fingerprint::of(&plan).map_err(|e| JsError::new(&e.to_string()))?;
+        serde_json::to_string(&f).map_err(|e| JsError::new(&e.to_string()))
+    }
+
     /// Loads a file's contents (text or gzip) as the config or a team's policy.
     #[wasm_bindgen]
     pub fn load(kind_name: &str, name: String, bytes: Vec<u8>) -> Result<(), JsError> {

@@ -26,6 +26,11 @@ const FRONT_END_API: &[&str] = &[
     "KickEvent",
     "TrialEnd",
     "DEFAULT_SCHEDULE_GAMES",
+    "Fingerprint",
+    "FingerprintPlan",
+    "Checkpoint",
+    "DEFAULT_FINGERPRINT_GAMES",
+    "DEFAULT_FINGERPRINT_CYCLES",
     "SimPlugin",
     "SimSystems",
     "metrics",
@@ -125,5 +130,76 @@ fn only_sim_touches_the_simulation() {
     assert!(
         wrong.is_empty(),
         "outside src/sim/, go through sim::Session: {wrong:#?}"
+    );
+}
+
+/// The calls to std's float maths in `code` (outside comments and `#[cfg(test)]` modules)
+/// whose results differ between glibc and the libm crate (wasm's): `.exp()`, `.cos()`, ...
+fn std_maths(code: &str) -> Vec<String> {
+    const CALLS: &[&str] = &[
+        ".exp()",
+        ".exp2()",
+        ".exp_m1()",
+        ".ln()",
+        ".ln_1p()",
+        ".log2()",
+        ".log10()",
+        ".powf(",
+        ".sin()",
+        ".cos()",
+        ".tan()",
+        ".sin_cos()",
+        ".asin()",
+        ".acos()",
+        ".atan()",
+        ".atan2(",
+        ".sinh()",
+        ".cosh()",
+        ".tanh()",
+        ".hypot(",
+        ".cbrt()",
+    ];
+    let mut found = Vec::new();
+    for line in code.lines() {
+        if line.trim_start().starts_with("#[cfg(test)]") {
+            break;
+        }
+        let code = line.split("//").next().unwrap_or("");
+        for call in CALLS {
+            if code.contains(call) {
+                found.push(format!("{call} in `{}`", line.trim()));
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn the_math_scanner_sees_what_it_must() {
+    assert_eq!(std_maths("let y = (beta * x).exp();").len(), 1);
+    assert_eq!(std_maths("let a = q.z.atan2(q.w); // .cos()").len(), 1);
+    assert!(std_maths("let y = ops::exp(beta * x); // not .exp()").is_empty());
+    assert!(std_maths("#[cfg(test)]\nmod tests { fn f(a: f32) -> f32 { a.sin() } }").is_empty());
+}
+
+/// The simulation's own maths goes through `bevy::math::ops` (the libm crate, with bevy's
+/// `libm` feature), never std's methods, which call the C library natively and the libm
+/// crate in wasm: a seeded game plays the same bits in both (README, "Determinism").
+#[test]
+fn the_simulation_maths_is_libm() {
+    let mut files = Vec::new();
+    rust_files(Path::new("src/logic"), &mut files);
+    rust_files(Path::new("src/sim"), &mut files);
+    files.push(PathBuf::from("src/env.rs"));
+    let mut wrong = Vec::new();
+    for f in &files {
+        for hit in std_maths(&fs::read_to_string(f).unwrap()) {
+            wrong.push(format!("{}: {hit}", f.display()));
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "std maths in the simulation (use bevy::math::ops):\n{}",
+        wrong.join("\n")
     );
 }

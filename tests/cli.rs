@@ -309,6 +309,30 @@ fn bad_configs_are_named() {
 }
 
 #[test]
+fn fingerprint_prints_the_run_and_names_a_bad_size() {
+    let args = [
+        "fingerprint",
+        "--team-size",
+        "1",
+        "--games",
+        "1",
+        "--cycles",
+        "60",
+        "--every",
+        "20",
+    ];
+    let o = cli(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let f: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(f["cycles"], 60);
+    assert_eq!(f["checkpoints"].as_array().unwrap().len(), 3);
+    assert_eq!(f["hash"].as_str().unwrap().len(), 16);
+    assert_eq!(cli(&args).stdout, o.stdout, "the same run, the same print");
+    fails_with(&["fingerprint", "--team-size", "0"], &["size"]);
+    fails_with(&["fingerprint", "--team-size", "40"], &["40"]);
+}
+
+#[test]
 fn config_prints_a_default_that_checks() {
     let o = cli(&["config"]);
     assert!(o.status.success());

@@ -38,3 +38,42 @@ fn different_seeds_differ() {
     assert_ne!(a.2, b.2);
     assert_ne!(a.1, b.1);
 }
+
+/// The fingerprint (`aspl-soccer fingerprint`, the browser test's cross-build check) is the
+/// same for one plan, tells seeds apart and says where two runs part.
+#[test]
+fn a_fingerprint_repeats_and_tells_seeds_apart() {
+    use aspl_soccer::sim::{Fingerprint, FingerprintPlan};
+    let plan = |seed| {
+        let mut p = FingerprintPlan::standard(2, seed);
+        p.config.cycles_per_game = 150;
+        p.games = 2;
+        p.every = 50;
+        p
+    };
+    let a = Fingerprint::of(&plan(5)).unwrap();
+    let b = Fingerprint::of(&plan(5)).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.cycles, 300);
+    let at: Vec<u64> = a.checkpoints.iter().map(|c| c.cycle).collect();
+    assert_eq!(at, [50, 100, 150, 200, 250, 300]);
+    assert_eq!(a.hash.len(), 16);
+    assert_eq!(a.first_difference(&b), None);
+    let c = Fingerprint::of(&plan(6)).unwrap();
+    assert_ne!(a.hash, c.hash);
+    // Seeds 5 and 6 play different noise from the first cycle on.
+    assert_eq!(a.first_difference(&c).map(|c| c.cycle), Some(50));
+    // A bad plan is the config's error, not a panic.
+    let mut bad = plan(5);
+    bad.config.blue.size = 0;
+    let e = Fingerprint::of(&bad).unwrap_err().to_string();
+    assert!(e.contains("size"), "{e}");
+}
+
+/// glam runs its scalar code natively, as it does in wasm (rapier's `enhanced-determinism`
+/// sets glam's `scalar-math`; with SIMD, `Vec4` would be 16-byte aligned): the same operations
+/// in the same order on both targets.
+#[test]
+fn glam_is_scalar_as_in_the_browser() {
+    assert_eq!(std::mem::align_of::<bevy::math::Vec4>(), 4);
+}

@@ -8,7 +8,7 @@
 //! The ball is kickable when its centre is within `kick_margin_m` of the robot's front face and
 //! inside the front cone, as in the RoboCup server.
 
-use bevy::math::Vec2;
+use bevy::math::{Vec2, ops};
 use serde::{Deserialize, Serialize};
 
 use super::aspl::{DP, FP, Level, action_parts};
@@ -155,7 +155,7 @@ pub fn kickable(inp: &ActionInput, p: &RobotParams) -> bool {
         return true;
     }
     let cos = heading_vec(inp.heading).dot(to_ball / dist);
-    cos >= p.kick_cone_deg.to_radians().cos()
+    cos >= ops::cos(p.kick_cone_deg.to_radians())
 }
 
 /// The reference direction of a level (SPEC section 3), before the DP offset.
@@ -211,7 +211,7 @@ pub fn plan(
         Level::KickToGoal | Level::KickAway | Level::Pass => {
             let on_heading = p.kick_max_off_heading_deg >= 180.0
                 || dir.dot(heading_vec(inp.heading))
-                    >= p.kick_max_off_heading_deg.to_radians().cos();
+                    >= ops::cos(p.kick_max_off_heading_deg.to_radians());
             if kickable(inp, p) && dir.dot(inp.ball - inp.me) > 0.0 && on_heading {
                 let kick =
                     (may_kick && strength > 0.0).then(|| dir * strength * p.kick_speed_max_mps);

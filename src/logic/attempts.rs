@@ -21,7 +21,7 @@
 //! Everything here is plain state driven by the referee ([`AttemptTracker`],
 //! [`ContactEpisodes`]), so each rule is unit-tested on scripted sequences.
 
-use bevy::math::Vec2;
+use bevy::math::{Vec2, ops};
 use serde::{Deserialize, Serialize};
 
 use super::pitch::{Pitch, RobotId, Team};
@@ -82,7 +82,7 @@ pub fn roll_distance(speed: f32, c: f32, window_s: f32) -> f32 {
     if c <= 1e-6 {
         speed * window_s
     } else {
-        speed / c * (1.0 - (-c * window_s).exp())
+        speed / c * (1.0 - ops::exp(-c * window_s))
     }
 }
 

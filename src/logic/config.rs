@@ -281,6 +281,27 @@ fn positive(field: &str, x: f32) -> Result<(), ConfigError> {
 }
 
 impl SimConfig {
+    /// The default world with `size` robots a side, `blue` against `yellow`, games of
+    /// `cycles` decision cycles, seed `seed`.
+    pub fn matchup(
+        size: usize,
+        blue: TeamKind,
+        yellow: TeamKind,
+        cycles: u32,
+        seed: u64,
+    ) -> SimConfig {
+        let mut c = SimConfig {
+            seed,
+            cycles_per_game: cycles,
+            ..SimConfig::default()
+        };
+        c.blue.size = size;
+        c.yellow.size = size;
+        c.blue.kind = blue;
+        c.yellow.kind = yellow;
+        c
+    }
+
     /// Parses a RON config (missing fields take their defaults) and validates it.
     pub fn from_ron(text: &str) -> Result<SimConfig, ConfigError> {
         let cfg: SimConfig = ron::Options::default()

@@ -29,6 +29,7 @@
 
 use std::collections::VecDeque;
 
+use bevy::math::ops;
 use serde::{Deserialize, Serialize};
 
 /// Whose experience an ASPL team's tables hold.
@@ -334,7 +335,7 @@ pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnCon
 pub fn boltzmann_probs(q: &[f32], beta: f32, out: &mut Vec<f32>) {
     out.clear();
     let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    out.extend(q.iter().map(|&x| (beta * (x - max)).exp()));
+    out.extend(q.iter().map(|&x| ops::exp(beta * (x - max))));
     let sum: f32 = out.iter().sum();
     for p in out.iter_mut() {
         *p /= sum;
@@ -352,12 +353,12 @@ pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32, weights: &mut Vec<f32>) ->
     let max = q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
     weights.clear();
     // Untried actions all sit at exactly 0: their weight is computed once.
-    let zero = (beta * (0.0 - max)).exp();
+    let zero = ops::exp(beta * (0.0 - max));
     weights.extend(q.iter().map(|&x| {
         if x == 0.0 {
             zero
         } else {
-            (beta * (x - max)).exp()
+            ops::exp(beta * (x - max))
         }
     }));
     let sum: f32 = weights.iter().sum();

@@ -34,6 +34,7 @@ use crate::logic::config::{ConfigError, SimConfig};
 
 mod actuation;
 mod decision;
+mod fingerprint;
 mod learning;
 pub mod metrics;
 mod physics;
@@ -44,6 +45,9 @@ mod session;
 mod spawn;
 mod world;
 
+pub use fingerprint::{
+    Checkpoint, DEFAULT_FINGERPRINT_CYCLES, DEFAULT_FINGERPRINT_GAMES, Fingerprint, FingerprintPlan,
+};
 pub use referee::learns_in_game;
 pub use sensing::{pose, potentials_at};
 pub use session::*;

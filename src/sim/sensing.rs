@@ -1,6 +1,7 @@
 //! Builds each robot's [`Perception`]: itself, the ball, both goals, its home, and the
 //! robots inside its view range.
 
+use bevy::math::ops;
 use bevy::prelude::*;
 
 use super::{Ball, MatchConfig, MatchPitch, Perception, Robot, SimSystems};
@@ -18,7 +19,7 @@ pub(super) fn plugin(app: &mut App) {
 /// robot's whole decision).
 pub fn pose(t: &Transform) -> (Vec2, f32) {
     let q = t.rotation;
-    (t.translation.truncate(), 2.0 * q.z.atan2(q.w))
+    (t.translation.truncate(), 2.0 * ops::atan2(q.z, q.w))
 }
 
 /// The keeper's spot: on the line from its goal centre towards the ball, 30 % of the goal

@@ -213,11 +213,11 @@ impl Session {
         Ok(session)
     }
 
-    fn world(&self) -> &World {
+    pub(super) fn world(&self) -> &World {
         &self.world
     }
 
-    fn world_mut(&mut self) -> &mut World {
+    pub(super) fn world_mut(&mut self) -> &mut World {
         &mut self.world
     }
 

@@ -8,16 +8,7 @@ use std::path::PathBuf;
 
 /// A config of `size` a side with the given kinds and short games.
 pub fn config(size: usize, blue: TeamKind, yellow: TeamKind, cycles: u32, seed: u64) -> SimConfig {
-    let mut c = SimConfig {
-        seed,
-        cycles_per_game: cycles,
-        ..SimConfig::default()
-    };
-    c.blue.size = size;
-    c.yellow.size = size;
-    c.blue.kind = blue;
-    c.yellow.kind = yellow;
-    c
+    SimConfig::matchup(size, blue, yellow, cycles, seed)
 }
 
 /// Run options that learn for `games` games into `out`, quietly.

@@ -8,12 +8,16 @@
 //     functions and the real file picker), and names a broken file and an unknown kind,
 //   - opens the demo replay from ?replay=URL, plays it, pauses, steps and jumps to a goal
 //     with the keys, and refuses a broken replay by name,
+//   - plays seeded matches headless in the page (window.aspl.fingerprint) with the same bits
+//     as the native binary (`aspl-soccer fingerprint`, --native BIN),
 //   - shows its own message, not a blank page, without WebGL2 or without the module,
 //   - never logs a console error, a Rust panic or an uncaught exception.
 // It prints the measured figures (first frame, cycles/s, frames/s, module size) as JSON.
 //
 //   node web/e2e/browser-test.mjs [--dist web/dist] [--cycles 1500] [--measure 10]
 //       [--screenshot out.png] [--report out.json] [--chromium /usr/bin/chromium]
+//       [--native target/debug/aspl-soccer]
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -24,7 +28,7 @@ import { PNG } from 'pngjs';
 
 const opts = {
   dist: 'web/dist', cycles: 1500, measure: 10, screenshot: '', report: '',
-  chromium: '/usr/bin/chromium', size: 5,
+  chromium: '/usr/bin/chromium', size: 5, native: '',
 };
 for (let i = 2; i < process.argv.length; i += 2) {
   const key = process.argv[i].replace(/^--/, '');
@@ -34,6 +38,20 @@ for (let i = 2; i < process.argv.length; i += 2) {
   }
   opts[key] = typeof opts[key] === 'number' ? Number(process.argv[i + 1]) : process.argv[i + 1];
 }
+
+// The native binary for the fingerprints: --native, or the newest of the usual builds.
+function nativeBinary() {
+  if (opts.native) return opts.native;
+  const found = ['target/debug/aspl-soccer', 'target/release/aspl-soccer']
+    .filter((f) => fs.existsSync(f))
+    .sort((a, b) => fs.statSync(b).mtimeMs - fs.statSync(a).mtimeMs);
+  if (!found.length) throw new Error('no native aspl-soccer binary to compare with: build one or pass --native BIN');
+  return found[0];
+}
+
+// The seeded matches both builds play: [team size, games, cycles per game, seed]. Both teams
+// learn from empty tables, so the hash also covers the learner's maths.
+const FINGERPRINTS = [[3, 3, 400, 2026], [5, 2, 3000, 7], [11, 1, 1000, 11]];
 
 // The app's colours (src/app/view.rs) as 8-bit sRGB, and egui's panel fill.
 const PITCH_GREEN = [33, 115, 51];
@@ -277,6 +295,24 @@ async function main() {
       ((await body('data-aspl-message')) || '').includes('broken.replay.gz'), 20_000);
     check((await replayAt()).frame === goal.frame,
       `a broken replay is refused by name and the open one stays: "${await body('data-aspl-message')}"`);
+
+    // Native and browser agree bit for bit: the same seeded matches, played headless in the
+    // page and by the native binary; on a difference, the first checkpoint where they part.
+    const native = nativeBinary();
+    figures.fingerprint_ms = [];
+    for (const [size, games, cycles, seed] of FINGERPRINTS) {
+      const args = [size, games, cycles, seed, 100];
+      const there = JSON.parse(execFileSync(native, ['fingerprint', '--team-size', size, '--games', games,
+        '--cycles', cycles, '--seed', seed, '--every', 100].map(String), { encoding: 'utf8' }));
+      const t0 = Date.now();
+      const here = JSON.parse(await page.evaluate((a) => window.aspl.fingerprint(...a), args));
+      figures.fingerprint_ms.push(Date.now() - t0);
+      const parted = there.checkpoints.find((c, i) => !here.checkpoints[i] || here.checkpoints[i].hash !== c.hash);
+      check(here.hash === there.hash && here.cycles === cycles * games,
+        `${size} v ${size}, seed ${seed}, ${here.cycles} cycles: the page's fingerprint ${here.hash} ` +
+        (here.hash === there.hash ? `is the native one (goals ${here.goals.join(':')})`
+          : `is not the native ${there.hash} (${native}); they part by cycle ${parted ? parted.cycle : '(end: the tables)'}`));
+    }
 
     // The page's own messages instead of a blank page: no WebGL2, and a module that
     // cannot be fetched (fresh pages of their own; their console errors are expected).
