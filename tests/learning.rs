@@ -114,7 +114,7 @@ fn pure_q_learns_to_beat_its_untrained_self() {
         before.goals_for, before.goals_against, after.goals_for, after.goals_against
     );
     assert!(
-        after.goals_for >= before.goals_for + before.goals_for / 2
+        2 * after.goals_for >= 3 * before.goals_for.max(1)
             && after.goal_diff_per_game >= before.goal_diff_per_game + 1.0,
         "trained {}:{}, untrained {}:{}",
         after.goals_for,

@@ -159,7 +159,9 @@ impl Fingerprint {
         })
     }
 
-    /// The first checkpoint where `self` and `other` differ (`None`: all agree).
+    /// The first checkpoint where `self` and `other` differ (`None`: the checkpoints they both
+    /// have agree; the runs may still differ after the last of them or in the tables, which
+    /// only [`Fingerprint::hash`] covers).
     pub fn first_difference<'a>(&'a self, other: &'a Fingerprint) -> Option<&'a Checkpoint> {
         self.checkpoints
             .iter()
