@@ -461,7 +461,7 @@ impl Pen<'_> {
         let (x, y) = view.px(r.pos[0], r.pos[1]);
         let size = view.len(r.size_m, MIN_ROBOT_PX);
         let h = size / 2.0;
-        let (sin, cos) = r.heading.sin_cos();
+        let (sin, cos) = bevy::math::ops::sin_cos(r.heading);
         // Robot frame (u forward, v left) to pixels; the image's y runs down.
         let at = |u: f32, v: f32| (x + u * cos - v * sin, y - (u * sin + v * cos));
         let quad = |pb: &mut PathBuilder, u0: f32, u1: f32, v0: f32, v1: f32| {

@@ -347,7 +347,7 @@ fn draw_overlays(
         for (v, mag, color) in terms {
             let dir = v.normalize_or_zero();
             if dir != Vec2::ZERO {
-                let len = 0.05 + 0.08 * (1.0 + mag.abs()).ln();
+                let len = 0.05 + 0.08 * bevy::math::ops::ln(1.0 + mag.abs());
                 gizmos.arrow_2d(r.pos, r.pos + dir * len, color);
             }
         }

@@ -190,7 +190,7 @@ impl StateEncoding {
 mod tests {
     use super::*;
     use crate::logic::pitch::PitchSize;
-    use bevy::math::Vec2;
+    use bevy::math::{Vec2, ops};
 
     fn view() -> LocalView {
         LocalView {
@@ -230,10 +230,10 @@ mod tests {
             let a = i as f32 * 0.37;
             let v = LocalView {
                 team: Some(if i % 2 == 0 { Team::Blue } else { Team::Yellow }),
-                me: Vec2::new(a.sin() * 1.3, a.cos() * 1.0),
-                ball: Vec2::new((a * 1.7).cos() * 1.1, (a * 0.3).sin() * 0.9),
+                me: Vec2::new(ops::sin(a) * 1.3, ops::cos(a) * 1.0),
+                ball: Vec2::new(ops::cos(a * 1.7) * 1.1, ops::sin(a * 0.3) * 0.9),
                 goal: Vec2::new(1.1, 0.0),
-                opponents: vec![Vec2::new(a.cos(), a.sin())],
+                opponents: vec![Vec2::new(ops::cos(a), ops::sin(a))],
                 ..LocalView::default()
             };
             assert!(enc.encode(&v, &pitch) < n);
