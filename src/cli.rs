@@ -423,10 +423,8 @@ fn real_main() -> Result<()> {
             seed,
             every,
         } => {
-            let mut plan = aspl_soccer::sim::FingerprintPlan::standard(team_size, seed);
-            plan.config.cycles_per_game = cycles;
-            plan.games = games;
-            plan.every = every;
+            let plan =
+                aspl_soccer::sim::FingerprintPlan::new(team_size, games, cycles, seed, every);
             let f = aspl_soccer::sim::Fingerprint::of(&plan)?;
             println!("{}", serde_json::to_string_pretty(&f)?);
         }

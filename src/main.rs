@@ -56,10 +56,7 @@ mod page_api {
         every: u32,
     ) -> Result<String, JsError> {
         use aspl_soccer::sim::{Fingerprint, FingerprintPlan};
-        let mut plan = FingerprintPlan::standard(team_size, u64::from(seed));
-        plan.config.cycles_per_game = cycles;
-        plan.games = games;
-        plan.every = every;
+        let plan = FingerprintPlan::new(team_size, games, cycles, u64::from(seed), every);
         let f = Fingerprint::of(&plan).map_err(|e| JsError::new(&e.to_string()))?;
         serde_json::to_string(&f).map_err(|e| JsError::new(&e.to_string()))
     }

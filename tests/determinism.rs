@@ -44,13 +44,7 @@ fn different_seeds_differ() {
 #[test]
 fn a_fingerprint_repeats_and_tells_seeds_apart() {
     use aspl_soccer::sim::{Fingerprint, FingerprintPlan};
-    let plan = |seed| {
-        let mut p = FingerprintPlan::standard(2, seed);
-        p.config.cycles_per_game = 150;
-        p.games = 2;
-        p.every = 50;
-        p
-    };
+    let plan = |seed| FingerprintPlan::new(2, 2, 150, seed, 50);
     let a = Fingerprint::of(&plan(5)).unwrap();
     let b = Fingerprint::of(&plan(5)).unwrap();
     assert_eq!(a, b);

@@ -36,19 +36,14 @@ pub struct FingerprintPlan {
 }
 
 impl FingerprintPlan {
-    /// ASPL (Blue) against pure Q (Yellow), `size` a side, [`DEFAULT_FINGERPRINT_GAMES`] of
-    /// [`DEFAULT_FINGERPRINT_CYCLES`] cycles, seed `seed`, the default world (noise on).
-    pub fn standard(size: usize, seed: u64) -> FingerprintPlan {
+    /// ASPL (Blue) against pure Q (Yellow), `size` a side, `games` games of `cycles` cycles,
+    /// seed `seed`, the default world (noise on), a checkpoint every `every` cycles: what
+    /// `aspl-soccer fingerprint` and the page's `aspl.fingerprint` play.
+    pub fn new(size: usize, games: u32, cycles: u32, seed: u64, every: u32) -> FingerprintPlan {
         FingerprintPlan {
-            config: SimConfig::matchup(
-                size,
-                TeamKind::Aspl,
-                TeamKind::Q,
-                DEFAULT_FINGERPRINT_CYCLES,
-                seed,
-            ),
-            games: DEFAULT_FINGERPRINT_GAMES,
-            every: 100,
+            config: SimConfig::matchup(size, TeamKind::Aspl, TeamKind::Q, cycles, seed),
+            games,
+            every,
         }
     }
 }
