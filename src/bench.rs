@@ -85,7 +85,7 @@ pub fn floor_cycles_per_second(team_size: usize, cycles: u32) -> f64 {
     );
     let mut robots = Vec::new();
     for team in Team::BOTH {
-        for home in formation(&pitch, team, team_size) {
+        for home in formation(&pitch, team, team_size, c.rule.has_keeper(team_size)) {
             let (h, _) = world.insert(
                 RigidBodyBuilder::dynamic()
                     .translation(home)

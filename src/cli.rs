@@ -206,6 +206,11 @@ enum Command {
         /// Save a PNG screenshot of the window after --frames frames, then quit.
         #[arg(long, value_name = "PNG")]
         screenshot: Option<PathBuf>,
+        /// Print what the replay holds instead of opening it (JSON: the header without the
+        /// config, the frames, the final score and a digest of the play, which two
+        /// recordings of the same play share; no window needed).
+        #[arg(long, conflicts_with_all = ["window", "frames", "screenshot"])]
+        info: bool,
     },
 }
 
@@ -402,10 +407,15 @@ fn real_main() -> Result<()> {
             window,
             frames,
             screenshot,
+            info,
         } => {
             // Read it before a window opens: a broken file is a message, not an empty window.
             let replay = aspl_soccer::replay::Replay::load(&file)
                 .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+            if info {
+                println!("{}", serde_json::to_string_pretty(&replay.info())?);
+                return Ok(());
+            }
             run_replay(
                 file.display().to_string(),
                 replay,

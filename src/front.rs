@@ -23,6 +23,7 @@ use crate::logic::config::{ConfigError, SimConfig, TeamKind};
 use crate::logic::pitch::{Pitch, RobotId, Team};
 use crate::logic::policy::TeamPolicy;
 use crate::logic::team::PerTeam;
+use crate::rerun::{Rerun, read_policy};
 use crate::sim::metrics::EvalRow;
 use crate::sim::{BetaSchedule, GameReport, GameStats, Learning, Session, StepView};
 pub use crate::sim::{Clock, Inspection, RobotView};
@@ -36,14 +37,14 @@ pub const DEFAULT_REPLAY_PATH: &str = "aspl-soccer.replay.gz";
 /// The trained policies the app starts with, gzipped policy files: `scripts/train-assets.sh`
 /// makes them with `aspl-soccer train` (ASPL blue against pure-Q yellow, 5 v 5) and they are
 /// compiled in, so the desktop and the browser app need no files to show trained play.
-pub const EMBEDDED_POLICIES: [&[u8]; 2] = [
+pub static EMBEDDED_POLICIES: [&[u8]; 2] = [
     include_bytes!("../assets/policies/blue.policy.json.gz"),
     include_bytes!("../assets/policies/yellow.policy.json.gz"),
 ];
 
 /// The frozen checkpoint evaluation of the embedded policies' training run (its
 /// `eval.csv`), which the panel plots.
-pub const EMBEDDED_EVAL_CSV: &str = include_str!("../assets/policies/eval.csv");
+pub static EMBEDDED_EVAL_CSV: &str = include_str!("../assets/policies/eval.csv");
 
 /// Reads an `eval.csv` (the rows `train` writes).
 pub fn parse_eval_csv(text: &str) -> Result<Vec<EvalRow>, String> {
@@ -239,6 +240,25 @@ pub const MARK_STEPS: u64 = 90;
 /// Ball positions kept for the trail.
 pub const TRAIL_STEPS: usize = 120;
 
+/// What a link gives the match (the browser's `?config=URL&blue=URL&yellow=URL&seed=N&game=N`),
+/// its files already fetched: each with its name (the URL) and its bytes.
+#[derive(Clone, Debug, Default)]
+pub struct Setup {
+    /// A config file (RON, gzipped or not); without one, the running config (live) or the
+    /// default one (a re-simulation, as `eval` without `--config`).
+    pub config: Option<(String, Vec<u8>)>,
+    /// Policy files (JSON, gzipped or not).
+    pub policies: PerTeam<Option<(String, Vec<u8>)>>,
+    /// Robots per team (both), over the config's.
+    pub team_size: Option<usize>,
+    /// The seed, over the config's.
+    pub seed: Option<u64>,
+    /// Re-simulate this game (0-based) of the frozen, greedy match these define, the game
+    /// `aspl-soccer eval --record all` records, and watch it as a replay; `None`: play them
+    /// live.
+    pub game: Option<u32>,
+}
+
 /// The app's model: the running match, the panel's draft config, speed and selection.
 pub struct Front {
     session: Session,
@@ -271,6 +291,8 @@ pub struct Front {
     pub recording: Option<u32>,
     /// The last recording, when it was stopped without a path (the browser downloads it).
     pub recorded: Option<crate::replay::Replay>,
+    /// A re-simulation under way ([`Front::set_up`]): one game a frame, then it is watched.
+    rerun: Option<Rerun>,
     owed_steps: f64,
     pending_cycles: u32,
     frame: u64,
@@ -345,6 +367,7 @@ impl Front {
             replay: None,
             recording: None,
             recorded: None,
+            rerun: None,
             owed_steps: 0.0,
             pending_cycles: 0,
             frame: 0,
@@ -582,6 +605,106 @@ impl Front {
         }
     }
 
+    /// Sets up what a link gives ([`Setup`]): loads the config and policies into the live
+    /// match, or starts re-simulating a game of them. What is wrong (a file that is not a
+    /// config or a policy, a policy that does not fit, a bad override) is a message, and then
+    /// nothing changes.
+    pub fn set_up(&mut self, s: Setup) {
+        if let Err(e) = self.try_set_up(s) {
+            self.fail(e);
+        }
+    }
+
+    fn try_set_up(&mut self, s: Setup) -> Result<(), String> {
+        let mut config = match &s.config {
+            Some((name, bytes)) => {
+                let text = text_of(bytes).map_err(|e| format!("cannot read {name}: {e}"))?;
+                SimConfig::from_ron(&text).map_err(|e| format!("{name}: {e}"))?
+            }
+            None if s.game.is_some() => SimConfig::default(),
+            None => self.draft.clone(),
+        };
+        if let Some(n) = s.team_size {
+            config.blue.size = n;
+            config.yellow.size = n;
+        }
+        if let Some(seed) = s.seed {
+            config.seed = seed;
+        }
+        config.validate().map_err(|e| e.to_string())?;
+        let mut policies = PerTeam::new(None, None);
+        for (team, p) in s.policies.pairs() {
+            if let Some((name, bytes)) = p {
+                let policy = read_policy(&config, team, name, bytes).map_err(|e| e.to_string())?;
+                policies[team] = Some((name.clone(), policy));
+            }
+        }
+        let names: Vec<&str> = s
+            .config
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .chain(s.policies.iter().flatten().map(|(n, _)| n.as_str()))
+            .collect();
+        if let Some(game) = s.game {
+            let seed = config.seed;
+            let rerun = Rerun::new(config, policies, game).map_err(|e| e.to_string())?;
+            self.replay = None;
+            self.rerun = Some(rerun);
+            self.message = Some(Message {
+                text: format!("re-simulating game {} of seed {seed}…", game + 1),
+                error: false,
+            });
+            return Ok(());
+        }
+        self.draft = config;
+        if !self.rebuild() {
+            return Ok(());
+        }
+        for (team, p) in Team::BOTH.into_iter().zip(policies.0) {
+            if let Some((_, p)) = p {
+                self.session.replace_policy(team, Some(p));
+                self.eval_curve.retain(|r| r.team != team);
+            }
+        }
+        self.message = Some(Message {
+            text: if names.is_empty() {
+                "set up the match from the link".to_string()
+            } else {
+                format!("loaded {}", names.join(", "))
+            },
+            error: false,
+        });
+        Ok(())
+    }
+
+    /// Whether a re-simulation is under way, and its (games played, game shown).
+    pub fn rerun_progress(&self) -> Option<(u32, u32)> {
+        self.rerun.as_ref().map(|r| (r.played(), r.game()))
+    }
+
+    /// Plays the next game of the re-simulation under way; its last is watched.
+    fn step_rerun(&mut self) {
+        let Some(rerun) = &mut self.rerun else {
+            return;
+        };
+        match rerun.step() {
+            Some(replay) => {
+                self.rerun = None;
+                self.watch("the re-simulation".to_string(), replay);
+            }
+            None => {
+                let (played, game) = (rerun.played(), rerun.game());
+                self.message = Some(Message {
+                    text: format!(
+                        "re-simulating: played {played} of the {game} games before game {}…",
+                        game + 1
+                    ),
+                    error: false,
+                });
+            }
+        }
+    }
+
     /// Opens a replay file's bytes; a broken file is a message and changes nothing.
     fn open_replay(&mut self, name: String, bytes: &[u8]) {
         match crate::replay::Replay::read(bytes) {
@@ -676,6 +799,10 @@ impl Front {
     /// the physics steps run.
     pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
         self.frame += 1;
+        if self.rerun.is_some() {
+            self.step_rerun();
+            return 0;
+        }
         if let Some(r) = &mut self.replay {
             r.advance(real_dt);
             return 0;

@@ -33,6 +33,7 @@ pub mod front;
 pub mod logic;
 pub mod raster;
 pub mod replay;
+pub mod rerun;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod run;
 pub mod sim;

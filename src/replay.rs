@@ -646,6 +646,43 @@ impl Replay {
         w.finish(&self.end).expect("writing to memory")
     }
 
+    /// A digest of the play (every frame and the end record as the file encodes them, not
+    /// the header), 16 hex digits: two replays of the same play agree on it whatever their
+    /// headers say (a re-simulation names a URL where `eval` names a path).
+    pub fn digest(&self) -> String {
+        use std::hash::Hasher;
+        let mut h = std::hash::DefaultHasher::new();
+        let mut buf = Vec::new();
+        let records = self.frames.iter().cloned().map(Record::Frame);
+        for r in records.chain([Record::End(self.end.clone())]) {
+            buf.clear();
+            buf = postcard::to_extend(&r, buf).expect("a record always serializes");
+            h.write_u32(buf.len() as u32);
+            h.write(&buf);
+        }
+        format!("{:016x}", h.finish())
+    }
+
+    /// What the replay holds, as JSON for a person or a script: the header without the
+    /// config (the format, versions, seed, game, teams and their tables' provenance, what was
+    /// kept), the frames, the end and the [`Replay::digest`].
+    pub fn info(&self) -> serde_json::Value {
+        let h = &self.header;
+        serde_json::json!({
+            "format": h.format,
+            "version": h.version,
+            "crate_version": h.crate_version,
+            "seed": h.seed,
+            "game": h.game,
+            "teams": h.teams,
+            "kept": h.kept,
+            "cycle_seconds": h.cycle_seconds,
+            "frames": self.frames.len(),
+            "end": self.end,
+            "digest": self.digest(),
+        })
+    }
+
     /// Writes the replay to `path`, atomically.
     pub fn save(&self, path: &Path) -> Result<(), ReplayError> {
         Ok(write_atomic(path, &self.to_bytes())?)

@@ -289,17 +289,8 @@ fn prepare(opts: &RunOptions) -> Result<PerTeam<Option<TeamPolicy>>, RunError> {
     let mut loaded = PerTeam::new(None, None);
     for team in Team::BOTH {
         let t = c.team(team);
-        if t.kind == TeamKind::Human {
-            return Err(RunError::Invalid(format!(
-                "{} is `human`, which needs the desktop app; headless runs take aspl, q, scripted or random",
-                team.name()
-            )));
-        }
-        if t.kind == TeamKind::External || t.external > 0 {
-            return Err(RunError::Invalid(format!(
-                "{} has external robots, whose actions come from the Python API; headless runs take aspl, q, scripted or random",
-                team.name()
-            )));
+        if let Some(problem) = crate::rerun::headless_problem(c, team) {
+            return Err(RunError::Invalid(problem));
         }
         let Some(path) = &opts.load[team] else {
             continue;

@@ -368,3 +368,124 @@ fn the_eval_plot_follows_the_policies_on_the_pitch() {
     ));
     assert!(f.eval_curve.is_empty(), "no eval.csv beside it");
 }
+
+#[test]
+fn a_link_sets_up_the_match_or_re_simulates_a_game_of_it() {
+    use aspl_soccer::front::{EMBEDDED_POLICIES, Setup};
+    use aspl_soccer::rerun::{Rerun, read_policy};
+    // A config file (RON, as `aspl-soccer config` writes it) and a policy file, as a link
+    // names them.
+    let c = SimConfig {
+        cycles_per_game: 150,
+        ..SimConfig::default()
+    };
+    let config = Some(("run/aspl-soccer.ron".to_string(), c.to_ron().into_bytes()));
+    let blue = ("embedded".to_string(), EMBEDDED_POLICIES[0].to_vec());
+    // Live: the config and the policy replace the match's.
+    let mut f = front();
+    f.set_up(Setup {
+        config: config.clone(),
+        policies: PerTeam::new(Some(blue.clone()), None),
+        seed: Some(4),
+        ..Setup::default()
+    });
+    let m = f.message.clone().unwrap();
+    assert!(
+        !m.error && m.text == "loaded run/aspl-soccer.ron, embedded",
+        "{m:?}"
+    );
+    assert_eq!((f.config().blue.size, f.config().seed), (5, 4));
+    assert_eq!(f.config().cycles_per_game, 150);
+    assert!(f.policies()[Team::Blue].as_ref().unwrap().games_trained > 0);
+    // A game to re-simulate: one game a frame, then it is watched; it is the game a
+    // re-simulation plays on its own (which tests/replay.rs checks against `eval`).
+    let link = Setup {
+        config: config.clone(),
+        policies: PerTeam::new(Some(blue.clone()), None),
+        seed: Some(8),
+        team_size: Some(5),
+        game: Some(2),
+    };
+    let mut f = front();
+    f.set_up(link.clone());
+    assert_eq!(f.rerun_progress(), Some((0, 2)));
+    assert!(
+        f.message
+            .as_ref()
+            .unwrap()
+            .text
+            .starts_with("re-simulating game 3 of seed 8")
+    );
+    let frame = Duration::from_millis(16);
+    f.advance(frame, frame);
+    f.advance(frame, frame);
+    assert_eq!(f.rerun_progress(), Some((2, 2)));
+    assert!(f.replay.is_none());
+    f.advance(frame, frame);
+    assert_eq!(f.rerun_progress(), None);
+    let p = f.replay.as_ref().expect("the game is watched");
+    assert_eq!((p.replay.frames.len(), p.replay.header.game), (150, 2));
+    let mut e = c.clone();
+    e.seed = 8;
+    let policy = read_policy(&e, Team::Blue, "b", EMBEDDED_POLICIES[0]).unwrap();
+    let alone = Rerun::new(e, PerTeam::new(Some(("b".into(), policy)), None), 2)
+        .unwrap()
+        .finish();
+    assert_eq!(p.digest, alone.digest());
+    assert!(
+        f.message
+            .as_ref()
+            .unwrap()
+            .text
+            .starts_with("opened the re-simulation: game 3 of seed 8, 5 v 5, 150 frames"),
+        "{:?}",
+        f.message
+    );
+    // A broken link is a message and changes nothing.
+    for (setup, needle) in [
+        (
+            Setup {
+                config: Some(("c.ron".into(), b"(blue: (size: 0))".to_vec())),
+                ..Setup::default()
+            },
+            "blue.size",
+        ),
+        (
+            Setup {
+                config: Some(("c.ron".into(), b"not ron".to_vec())),
+                ..Setup::default()
+            },
+            "c.ron: ",
+        ),
+        (
+            Setup {
+                policies: PerTeam::new(None, Some(blue.clone())),
+                game: Some(0),
+                ..Setup::default()
+            },
+            "embedded: ",
+        ),
+        (
+            Setup {
+                game: Some(1000),
+                ..link.clone()
+            },
+            "games 0 to 999",
+        ),
+        (
+            Setup {
+                team_size: Some(40),
+                ..link.clone()
+            },
+            "size",
+        ),
+    ] {
+        let mut f = front();
+        let before = f.config().clone();
+        f.set_up(setup);
+        let text = error_text(&f);
+        assert!(text.contains(needle), "`{needle}` not in {text}");
+        assert_eq!(f.config(), &before);
+        assert!(f.rerun_progress().is_none() && f.replay.is_none());
+    }
+}

@@ -150,6 +150,87 @@ fn record_plans_keep_the_games_they_say() {
 }
 
 #[test]
+fn a_rerun_is_the_game_eval_records() {
+    use aspl_soccer::files::policy_file_name;
+    use aspl_soccer::rerun::{Rerun, read_policy};
+    let d = tempfile::tempdir().unwrap();
+    // Tables that are not fresh: a short training run of ASPL against pure Q.
+    let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 5);
+    run(&common::options(c.clone(), 3, d.path().join("train"))).unwrap();
+    let policy = |t: Team| d.path().join("train").join(policy_file_name(t));
+    let mut e = c;
+    e.seed = 9;
+    let eval = d.path().join("eval");
+    run(&aspl_soccer::run::RunOptions {
+        learn: false,
+        record: RecordPlan::All,
+        load: PerTeam::new(Some(policy(Team::Blue)), Some(policy(Team::Yellow))),
+        ..common::options(e.clone(), 3, eval.clone())
+    })
+    .unwrap();
+    let file = eval.join("replays/game-000002.replay.gz");
+    let recorded = Replay::load(&file).unwrap();
+    let tables = || {
+        PerTeam::from_fn(|t| {
+            let bytes = std::fs::read(policy(t)).unwrap();
+            let name = format!("https://example.org/{}", policy_file_name(t));
+            let p = read_policy(&e, t, &name, &bytes).unwrap();
+            Some((name, p))
+        })
+    };
+    let rerun = Rerun::new(e.clone(), tables(), 2).unwrap();
+    assert_eq!((rerun.game(), rerun.played()), (2, 0));
+    let r = rerun.finish();
+    assert_eq!(r.frames.len(), 300);
+    assert!(
+        r.frames == recorded.frames,
+        "every frame as eval recorded it"
+    );
+    assert_eq!(r.end, recorded.end);
+    assert_eq!(r.header.config, recorded.header.config);
+    assert_eq!(r.header.game, 2);
+    let blue = r.header.teams[Team::Blue].policy.clone().unwrap();
+    assert_eq!(blue.source, "https://example.org/blue.policy.json");
+    assert_eq!(blue.games_trained, 3);
+    assert_ne!(r.header.teams, recorded.header.teams, "the sources differ");
+    assert_eq!(
+        r.digest(),
+        recorded.digest(),
+        "the digest leaves the header out"
+    );
+    // The digest tells plays apart: game 1 is another.
+    let game1 = Rerun::new(e.clone(), tables(), 1).unwrap().finish();
+    assert_ne!(game1.digest(), r.digest());
+    assert!(
+        game1.frames
+            == Replay::load(&eval.join("replays/game-000001.replay.gz"))
+                .unwrap()
+                .frames
+    );
+    // `replay --info` prints it, without a window.
+    let o = cli(&["replay", file.to_str().unwrap(), "--info"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let info: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(info["digest"], r.digest());
+    assert_eq!(info["frames"], 300);
+    assert_eq!(info["game"], 2);
+    // What cannot be re-simulated says why.
+    let err = |c: SimConfig, p, g| Rerun::new(c, p, g).err().unwrap().to_string();
+    assert!(err(e.clone(), tables(), 1000).contains("games 0 to 999"));
+    let mut scripted = e.clone();
+    scripted.yellow.kind = TeamKind::Scripted;
+    assert!(err(scripted.clone(), tables(), 0).contains("yellow, which plays `scripted`"));
+    let mut zero = e.clone();
+    zero.blue.size = 0;
+    assert!(err(zero, PerTeam::new(None, None), 0).contains("blue.size"));
+    let bytes = std::fs::read(policy(Team::Yellow)).unwrap();
+    let cut = read_policy(&e, Team::Yellow, "y.json", &bytes[..bytes.len() / 2]);
+    assert!(cut.err().unwrap().to_string().starts_with("y.json: "));
+    let none = read_policy(&scripted, Team::Yellow, "y.json", &bytes);
+    assert!(none.err().unwrap().to_string().contains("has no policy"));
+}
+
+#[test]
 fn the_committed_version_1_replay_still_opens() {
     let r = Replay::load(Path::new("tests/data/replay-v1.replay.gz")).unwrap();
     assert_eq!(r.header.version, 1);

@@ -167,3 +167,36 @@ fn a_match_continued_between_games_plays_the_same_bits() {
     assert_eq!(second, all[3..]);
     assert_eq!(rest.policies(), whole.policies());
 }
+
+#[test]
+fn the_keeper_starts_in_goal_from_the_size_the_config_says() {
+    // Robot 1's kick-off spot: in its goal from `rule.keeper_from` robots on, in the field
+    // below that.
+    let blue_one = |size: usize, keeper_from: usize| {
+        let mut c = common::config(size, TeamKind::Aspl, TeamKind::Aspl, 10, 5);
+        c.rule.keeper_from = keeper_from;
+        let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
+        let half = s.pitch().half_length();
+        let x = s.robots()[0].pos.x;
+        (x, half)
+    };
+    let (x, half) = blue_one(3, 4);
+    assert!(
+        x > 0.15 - half,
+        "3 a side, keeper from 4: in the field ({x})"
+    );
+    let (x, half) = blue_one(3, 3);
+    assert!(x < 0.15 - half, "3 a side, keeper from 3: in goal ({x})");
+    let (x, half) = blue_one(5, 4);
+    assert!(x < 0.15 - half, "the default at 5 a side: in goal ({x})");
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Aspl, 10, 5);
+    c.rule.keeper_from = 1;
+    let e = Session::new(c, PerTeam::default(), Learning::frozen())
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("rule.keeper_from") && e.contains("at least 2"),
+        "{e}"
+    );
+}

@@ -17,7 +17,8 @@ use bevy_egui::EguiPlugin;
 
 use crate::front::{Front, RobotView, Speed, UiAction};
 use crate::logic::config::MAX_TEAM_SIZE;
-use crate::logic::pitch::{Pitch, RobotId};
+use crate::logic::pitch::{Pitch, RobotId, Team};
+use crate::logic::team::PerTeam;
 
 mod input;
 mod ui;
@@ -48,6 +49,25 @@ pub struct AppOptions {
     pub replay: Option<(String, crate::replay::Replay)>,
     /// A replay to fetch and watch (the browser's `?replay=URL`, relative to the page).
     pub replay_url: Option<String>,
+    /// A match to fetch and set up (the browser's `?config=URL&blue=URL&yellow=URL&seed=N`),
+    /// or with `game=N` to re-simulate and watch.
+    pub setup: Option<UrlSetup>,
+}
+
+/// The files and overrides of a link to a match (see [`crate::front::Setup`]): URLs relative
+/// to the page; a policy URL `embedded` names the app's own trained policy of that side.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UrlSetup {
+    /// `config=URL`.
+    pub config: Option<String>,
+    /// `blue=URL`, `yellow=URL`.
+    pub policies: PerTeam<Option<String>>,
+    /// `team-size=N` (which also sizes the live match without a link).
+    pub team_size: Option<usize>,
+    /// `seed=N`.
+    pub seed: Option<u64>,
+    /// `game=N` (0-based): re-simulate that game and watch it.
+    pub game: Option<u32>,
 }
 
 impl AppOptions {
@@ -56,6 +76,7 @@ impl AppOptions {
     /// keep their defaults) in [`AppOptions::problems`].
     pub fn from_query(search: &str) -> AppOptions {
         let mut options = AppOptions::default();
+        let mut setup = UrlSetup::default();
         let mut problems = Vec::new();
         for pair in search.trim_start_matches('?').split('&') {
             if pair.is_empty() {
@@ -75,10 +96,38 @@ impl AppOptions {
                 },
                 "overlays" if value == "all" => options.all_overlays = true,
                 "replay" if !value.is_empty() => options.replay_url = Some(value.to_string()),
+                "config" if !value.is_empty() => setup.config = Some(value.to_string()),
+                "blue" if !value.is_empty() => setup.policies[Team::Blue] = Some(value.into()),
+                "yellow" if !value.is_empty() => {
+                    setup.policies[Team::Yellow] = Some(value.into());
+                }
+                "seed" => match value.parse::<u64>() {
+                    Ok(s) => setup.seed = Some(s),
+                    Err(_) => problems.push(format!("seed={value}: not a whole number")),
+                },
+                "game" => match value.parse::<u32>() {
+                    Ok(g) if g <= crate::rerun::MAX_GAME => setup.game = Some(g),
+                    _ => problems.push(format!(
+                        "game={value}: not a game from 0 to {}",
+                        crate::rerun::MAX_GAME
+                    )),
+                },
                 _ => problems.push(format!(
                     "`{pair}` in the URL is not understood (team-size, speed, overlays=all, \
-                     replay=URL)"
+                     replay=URL, config=URL, blue=URL, yellow=URL, seed=N, game=N)"
                 )),
+            }
+        }
+        if setup != UrlSetup::default() {
+            if options.replay_url.is_some() {
+                problems.push(
+                    "replay=URL opens a recorded game, config, blue, yellow, seed and game set \
+                     one up: the link's replay is opened and the rest left out"
+                        .into(),
+                );
+            } else {
+                setup.team_size = options.team_size;
+                options.setup = Some(setup);
             }
         }
         AppOptions {
@@ -307,6 +356,10 @@ pub fn run(options: AppOptions) -> AppExit {
     if let Some(url) = options.replay_url {
         web::fetch_replay(url);
     }
+    #[cfg(target_arch = "wasm32")]
+    if let Some(setup) = options.setup {
+        web::fetch_setup(setup);
+    }
     app.add_systems(
         Update,
         (
@@ -528,6 +581,32 @@ mod tests {
         assert!(problems[0].contains("team-size=40"), "{problems:?}");
         assert!(problems[1].contains("speed=fast"), "{problems:?}");
         assert!(problems[2].contains("colour=red"), "{problems:?}");
+        // A link to a match: its files, overrides and a game to re-simulate.
+        let o = AppOptions::from_query(
+            "?config=run/aspl-soccer.ron&blue=embedded&yellow=run/yellow.policy.json\
+             &seed=9&game=2&team-size=3",
+        );
+        assert!(o.problems.is_empty(), "{:?}", o.problems);
+        let s = o.setup.unwrap();
+        assert_eq!(s.config.as_deref(), Some("run/aspl-soccer.ron"));
+        assert_eq!(s.policies[Team::Blue].as_deref(), Some("embedded"));
+        assert_eq!(
+            s.policies[Team::Yellow].as_deref(),
+            Some("run/yellow.policy.json")
+        );
+        assert_eq!((s.seed, s.game, s.team_size), (Some(9), Some(2), Some(3)));
+        assert!(AppOptions::from_query("?team-size=3").setup.is_none());
+        let o = AppOptions::from_query("?game=1000&seed=x");
+        assert_eq!(o.problems.len(), 2, "{:?}", o.problems);
+        assert!(o.problems[0].contains("game=1000: not a game from 0 to 999"));
+        assert!(o.problems[1].contains("seed=x"));
+        let o = AppOptions::from_query("?replay=r.replay.gz&game=1");
+        assert!(o.setup.is_none() && o.replay_url.is_some());
+        assert!(
+            o.problems[0].contains("the rest left out"),
+            "{:?}",
+            o.problems
+        );
     }
 
     #[cfg(target_os = "linux")]

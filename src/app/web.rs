@@ -12,7 +12,13 @@
 //!   `data-aspl-first-frame-ms`.
 //! - What the URL got wrong is shown in the panel (and warned on the console).
 //! - `?replay=URL` fetches a replay (relative to the page) and opens it;
-//!   `data-aspl-replay` on `<body>` says `frame/frames cycle` while one is open.
+//!   `data-aspl-replay` on `<body>` says `frame/frames cycle` while one is open, and
+//!   `data-aspl-replay-digest` its [`crate::replay::Replay::digest`].
+//! - `?config=URL&blue=URL&yellow=URL&seed=N` fetches a config and policies (`embedded`: the
+//!   app's own policy of that side) and plays them live; with `game=N` it re-simulates game N
+//!   of their frozen, greedy match instead (what `aspl-soccer eval --record all` records as
+//!   `game-00000N.replay.gz`, bit for bit) and opens it as a replay; `data-aspl-rerun` says
+//!   `played/N` meanwhile. See [`crate::front::Setup`].
 //! - Files: "Download" offers the config (`aspl-soccer.ron`) or a policy
 //!   (`blue.policy.json`, `yellow.policy.json`); "Open…" shows the browser's file picker
 //!   (gzipped files are unpacked). The page's script reaches the same requests through the
@@ -25,8 +31,9 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
 use super::{AppOptions, AppSystems, FrameStats};
-use crate::front::{Front, UiAction};
+use crate::front::{Front, Setup, UiAction};
 use crate::logic::pitch::Team;
+use crate::logic::team::PerTeam;
 
 /// A file the browser app can save or open.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,6 +88,8 @@ pub enum Request {
     Open(FileKind),
     /// Load a file's contents (from the picker or the page's script), with its name.
     Load(FileKind, String, Vec<u8>),
+    /// Set up a match from a link's files ([`fetch_setup`]).
+    SetUp(Setup),
     /// A picked file that could not be read.
     Failed(String),
 }
@@ -175,6 +184,7 @@ fn serve_requests(mut front: NonSendMut<Front>) {
             Request::Load(FileKind::Replay, name, bytes) => {
                 front.apply(UiAction::OpenReplayBytes(name, bytes));
             }
+            Request::SetUp(setup) => front.set_up(setup),
             Request::Failed(e) => front.fail(e),
         }
     }
@@ -252,31 +262,69 @@ fn open_picker(kind: FileKind) -> Result<(), String> {
     Ok(())
 }
 
+/// The bytes at `url` (relative to the page).
+async fn fetch_bytes(url: &str) -> Result<Vec<u8>, String> {
+    let w = window().ok_or_else(|| "no window".to_string())?;
+    let fail = |e| js_error(&format!("cannot fetch {url}"), e);
+    let response = wasm_bindgen_futures::JsFuture::from(w.fetch_with_str(url))
+        .await
+        .map_err(fail)?;
+    let response: web_sys::Response = response
+        .dyn_into()
+        .map_err(|_| format!("cannot fetch {url}: not a response"))?;
+    if !response.ok() {
+        return Err(format!("cannot fetch {url}: HTTP {}", response.status()));
+    }
+    let buffer = wasm_bindgen_futures::JsFuture::from(response.array_buffer().map_err(fail)?)
+        .await
+        .map_err(fail)?;
+    Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+}
+
 /// Fetches the replay at `url` (relative to the page: `?replay=replays/demo.replay.gz`) and
 /// opens it when it arrives; a failed fetch is a message in the panel.
 pub fn fetch_replay(url: String) {
     wasm_bindgen_futures::spawn_local(async move {
+        request(match fetch_bytes(&url).await {
+            Ok(bytes) => Request::Load(FileKind::Replay, url.clone(), bytes),
+            Err(e) => Request::Failed(e),
+        });
+    });
+}
+
+/// Fetches the files of a link to a match (`?config=URL&blue=URL&yellow=URL`; a policy URL
+/// `embedded` is the app's own) and sets it up when they have all arrived; a failed fetch is
+/// a message in the panel and changes nothing.
+pub fn fetch_setup(link: super::UrlSetup) {
+    wasm_bindgen_futures::spawn_local(async move {
         let got = async {
-            let w = window().ok_or_else(|| "no window".to_string())?;
-            let fail = |e| js_error(&format!("cannot fetch {url}"), e);
-            let response = wasm_bindgen_futures::JsFuture::from(w.fetch_with_str(&url))
-                .await
-                .map_err(fail)?;
-            let response: web_sys::Response = response
-                .dyn_into()
-                .map_err(|_| format!("cannot fetch {url}: not a response"))?;
-            if !response.ok() {
-                return Err(format!("cannot fetch {url}: HTTP {}", response.status()));
+            let config = match &link.config {
+                Some(url) => Some((url.clone(), fetch_bytes(url).await?)),
+                None => None,
+            };
+            let mut policies = PerTeam::new(None, None);
+            for team in Team::BOTH {
+                let Some(url) = &link.policies[team] else {
+                    continue;
+                };
+                let bytes = if url == "embedded" {
+                    crate::front::EMBEDDED_POLICIES[team.index()].to_vec()
+                } else {
+                    fetch_bytes(url).await?
+                };
+                policies[team] = Some((url.clone(), bytes));
             }
-            let buffer =
-                wasm_bindgen_futures::JsFuture::from(response.array_buffer().map_err(fail)?)
-                    .await
-                    .map_err(fail)?;
-            Ok(js_sys::Uint8Array::new(&buffer).to_vec())
+            Ok::<_, String>(Setup {
+                config,
+                policies,
+                team_size: link.team_size,
+                seed: link.seed,
+                game: link.game,
+            })
         }
         .await;
         request(match got {
-            Ok(bytes) => Request::Load(FileKind::Replay, url.clone(), bytes),
+            Ok(setup) => Request::SetUp(setup),
             Err(e) => Request::Failed(e),
         });
     });
@@ -306,6 +354,21 @@ fn mark_progress(front: NonSend<Front>, stats: Res<FrameStats>, mut first: Local
         front.replay.as_ref().map_or(String::new(), |p| {
             format!("{}/{} {}", p.cursor(), p.len(), p.frame().cycle)
         }),
+    );
+    // The open replay's digest of its play (`aspl-soccer replay FILE --info` prints a file's).
+    set(
+        "data-aspl-replay-digest",
+        front
+            .replay
+            .as_ref()
+            .map_or(String::new(), |p| p.digest.clone()),
+    );
+    // A re-simulation under way: `played/game`.
+    set(
+        "data-aspl-rerun",
+        front
+            .rerun_progress()
+            .map_or(String::new(), |(played, game)| format!("{played}/{game}")),
     );
     set(
         "data-aspl-message",

@@ -43,6 +43,8 @@ pub struct Player {
     pub replay: Replay,
     /// What it was opened from (a path or a file name), for the panel.
     pub name: String,
+    /// The replay's [`Replay::digest`], taken when it was opened.
+    pub digest: String,
     cursor: usize,
     /// Playing (else paused).
     pub playing: bool,
@@ -56,6 +58,7 @@ impl Player {
     pub fn new(name: String, replay: Replay) -> Player {
         Player {
             playing: replay.frames.len() > 1,
+            digest: replay.digest(),
             replay,
             name,
             cursor: 0,

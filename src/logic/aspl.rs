@@ -232,15 +232,26 @@ pub struct RuleConfig {
     pub thresholds: Thresholds,
     /// What the press conditions measure.
     pub press: PressMeasure,
-    /// Robot 1 of a team of four or more keeps goal: `IsKeeper` holds for it, and its home
-    /// (where Search takes it) is a guard spot on the line from its goal centre to the ball,
-    /// just off the goal line, instead of its formation spot.
+    /// Robot 1 of a team of [`Self::keeper_from`] or more keeps goal: `IsKeeper` holds for it,
+    /// and its home (where Search takes it) is a guard spot on the line from its goal centre to
+    /// the ball, just off the goal line, instead of its formation spot.
     pub keeper: bool,
+    /// The smallest team with a keeper (its kick-off spot in goal, and the role when
+    /// [`Self::keeper`] is on); the paper's MiroSot team of 5 has one. Default 4: at 3 v 3 all
+    /// three robots play in the field.
+    pub keeper_from: usize,
     /// Field players' homes shift along the pitch by this fraction of the ball's x (0: the
     /// fixed formation), so Search keeps the team's shape around the ball.
     pub home_follows_ball: f32,
     /// Ordered rules; the first match wins.
     pub rules: Vec<Rule>,
+}
+
+impl RuleConfig {
+    /// Whether a team of `size` robots has a keeper's spot (robot 1, in its goal).
+    pub fn has_keeper(&self, size: usize) -> bool {
+        size >= self.keeper_from
+    }
 }
 
 impl Default for RuleConfig {
@@ -261,6 +272,7 @@ impl Default for RuleConfig {
             thresholds: Thresholds::default(),
             press: PressMeasure::Nearest,
             keeper: true,
+            keeper_from: 4,
             home_follows_ball: 0.5,
             rules: vec![
                 rule(&[IsKeeper, HasBall], Level::KickAway),

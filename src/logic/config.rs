@@ -19,7 +19,7 @@ use super::pitch::{Pitch, PitchSize, RobotId, Team};
 use super::qlearning::LearnConfig;
 
 /// The commented default configuration, as printed by `aspl-soccer config`.
-pub const DEFAULT_CONFIG_RON: &str = include_str!("default_config.ron");
+pub static DEFAULT_CONFIG_RON: &str = include_str!("default_config.ron");
 
 /// The largest team size allowed.
 pub const MAX_TEAM_SIZE: usize = 11;
@@ -501,6 +501,13 @@ impl SimConfig {
             false,
         )?;
         non_negative("rule.thresholds.pass_margin", th.pass_margin)?;
+        if self.rule.keeper_from < 2 {
+            return Err(out_of_range(
+                "rule.keeper_from",
+                self.rule.keeper_from,
+                "must be at least 2 (a keeper and a field player)",
+            ));
+        }
         check(
             "rule.home_follows_ball",
             self.rule.home_follows_ball,

@@ -223,16 +223,15 @@ impl Pitch {
 /// Kick-off (and home) positions of a team of `n` robots, in world coordinates, index 0 being
 /// robot number 1.
 ///
-/// From 4 robots on, robot 1 keeps goal. The field players are dealt round-robin onto up to
+/// With `keeper`, robot 1 starts in goal (see [`crate::logic::RuleConfig::keeper_from`]). The field players are dealt round-robin onto up to
 /// three lines (forwards at a quarter of the half, midfield at a half, defence at three
 /// quarters), each line spread evenly across the width, so any team size from 1 to 11 gets a
 /// sensible shape without a table per size.
-pub fn formation(pitch: &Pitch, team: Team, n: usize) -> Vec<Vec2> {
+pub fn formation(pitch: &Pitch, team: Team, n: usize, keeper: bool) -> Vec<Vec2> {
     let hl = pitch.half_length();
     let hw = pitch.half_width();
     let sign = team.attack_sign();
     let mut out = Vec::with_capacity(n);
-    let keeper = n >= 4;
     if keeper {
         out.push(Vec2::new(-sign * (hl - 0.10), 0.0));
     }
@@ -277,7 +276,7 @@ mod tests {
         let pitch = Pitch::from_size(PitchSize::Large, 11);
         for n in 1..=11 {
             for team in Team::BOTH {
-                let f = formation(&pitch, team, n);
+                let f = formation(&pitch, team, n, n >= 4);
                 assert_eq!(f.len(), n);
                 for (i, p) in f.iter().enumerate() {
                     assert!(p.x * team.attack_sign() < 0.0, "{team:?} {n} {p}");

@@ -81,7 +81,7 @@ pub(super) fn perceive(
     view.ball = ball;
     view.goal = pitch.opponent_goal(id.team);
     view.own_goal = pitch.own_goal(id.team);
-    view.keeper = rule.keeper && id.number == 1 && config.team(id.team).size >= 4;
+    view.keeper = rule.keeper && id.number == 1 && rule.has_keeper(config.team(id.team).size);
     view.home = if view.keeper {
         guard_spot(pitch, view.own_goal, ball)
     } else if rule.home_follows_ball != 0.0 {

@@ -92,7 +92,8 @@ pub(super) fn lineup(config: &SimConfig, pitch: &Pitch) -> Vec<(RobotId, Vec2)> 
     Team::BOTH
         .into_iter()
         .flat_map(|team| {
-            formation(pitch, team, config.team(team).size)
+            let size = config.team(team).size;
+            formation(pitch, team, size, config.rule.has_keeper(size))
                 .into_iter()
                 .enumerate()
                 .map(move |(i, home)| {

@@ -8,6 +8,9 @@
 //     functions and the real file picker), and names a broken file and an unknown kind,
 //   - opens the demo replay from ?replay=URL, plays it, pauses, steps and jumps to a goal
 //     with the keys, and refuses a broken replay by name,
+//   - re-simulates a game from a link to its config and policies (?config=&blue=&yellow=
+//     &seed=&game=) into the replay the native `eval --record all` writes, and refuses a
+//     broken link by name,
 //   - plays seeded matches headless in the page (window.aspl.fingerprint) with the same bits
 //     as the native binary (`aspl-soccer fingerprint`, --native BIN),
 //   - shows its own message, not a blank page, without WebGL2 or without the module,
@@ -67,14 +70,19 @@ const controlFlow = (text) => text.includes('Using exceptions for control flow')
 
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.wasm': 'application/wasm' };
 
-// A static server for the site on 127.0.0.1 (a free port), in this process.
-async function serve(dir) {
+// A static server for the site on 127.0.0.1 (a free port), in this process; paths under
+// `extra.prefix` are served from `extra.dir` (the test's own files).
+async function serve(dir, extra) {
   for (const f of ['index.html', 'aspl_soccer.js', 'aspl_soccer_bg.wasm']) {
     if (!fs.existsSync(path.join(dir, f))) throw new Error(`${dir}/${f} is missing: run web/build.sh`);
   }
-  const root = path.resolve(dir);
   const server = http.createServer((req, res) => {
-    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+    let rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+    let root = path.resolve(dir);
+    if (rel.startsWith(extra.prefix)) {
+      root = path.resolve(extra.dir);
+      rel = rel.slice(extra.prefix.length);
+    }
     const file = path.resolve(root, rel);
     if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
       res.writeHead(404, { 'content-type': 'text/plain' });
@@ -118,8 +126,10 @@ function check(ok, what) {
 }
 
 async function main() {
-  const { server, url } = await serve(opts.dist);
   const work = fs.mkdtempSync(path.join(os.tmpdir(), 'aspl-e2e-'));
+  const linked = path.join(work, 'linked');
+  fs.mkdirSync(linked);
+  const { server, url } = await serve(opts.dist, { prefix: 'linked/', dir: linked });
   const figures = {};
   let browser;
   let started = Date.now();
@@ -296,9 +306,49 @@ async function main() {
     check((await replayAt()).frame === goal.frame,
       `a broken replay is refused by name and the open one stays: "${await body('data-aspl-message')}"`);
 
+    // A replay as a link: the page fetches a config and the policies (`embedded`: its own),
+    // re-simulates game 1 of their frozen match and opens it; its digest is the one of the
+    // replay the native `eval --record all` writes for the same seed and files.
+    const native = nativeBinary();
+    const run = (...args) => execFileSync(native, args.map(String), { encoding: 'utf8' });
+    const defaults = run('config');
+    const short = defaults.replace('cycles_per_game: 3000,', 'cycles_per_game: 600,');
+    check(short !== defaults, 'the linked config plays games of 600 cycles');
+    fs.writeFileSync(path.join(linked, 'aspl-soccer.ron'), short);
+    const assets = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../../assets/policies');
+    fs.copyFileSync(path.join(assets, 'yellow.policy.json.gz'), path.join(linked, 'yellow.policy.json.gz'));
+    run('eval', '--config', path.join(linked, 'aspl-soccer.ron'), '--seed', 31, '--games', 2,
+      '--load-blue', path.join(assets, 'blue.policy.json.gz'),
+      '--load-yellow', path.join(linked, 'yellow.policy.json.gz'),
+      '--record', 'all', '--quiet', '--out', path.join(work, 'eval'));
+    const info = JSON.parse(run('replay', path.join(work, 'eval/replays/game-000001.replay.gz'), '--info'));
+    const t0 = Date.now();
+    await page.goto(`${url}?config=linked/aspl-soccer.ron&blue=embedded&yellow=linked/yellow.policy.json.gz&seed=31&game=1`);
+    await waitFor('the re-simulated game to open', async () => !!(await body('data-aspl-replay-digest')), 120_000);
+    figures.rerun_ms = Date.now() - t0;
+    const digest = await body('data-aspl-replay-digest');
+    const opened = (await body('data-aspl-message')) || '';
+    check(digest === info.digest && opened.startsWith('opened the re-simulation: game 2 of seed 31, 5 v 5, 600 frames'),
+      `the linked game re-simulates to the native replay: digest ${digest} (native ${info.digest}), "${opened}"`);
+    check(/^\d+\/600 /.test(await body('data-aspl-replay')), `it plays as a replay of 600 frames: ${await body('data-aspl-replay')}`);
+    // A broken link is a message and opens nothing (a page of its own: its 404 is expected).
+    const broken = await context.newPage();
+    for (const [query, expected] of [
+      ['config=linked/missing.ron&game=0', 'cannot fetch linked/missing.ron: HTTP 404'],
+      ['blue=linked/yellow.policy.json.gz&game=0', 'linked/yellow.policy.json.gz: '],
+      ['config=linked/yellow.policy.json.gz', 'linked/yellow.policy.json.gz: invalid config'],
+    ]) {
+      await broken.goto(`${url}?${query}`);
+      await broken.waitForFunction((e) => (document.body.getAttribute('data-aspl-message') || '').includes(e),
+        expected, { timeout: 60_000 }).catch(() => {});
+      const said = await broken.evaluate(() => [document.body.getAttribute('data-aspl-message'),
+        document.body.getAttribute('data-aspl-replay')]);
+      check((said[0] || '').includes(expected) && !said[1], `the link ?${query} is refused by name: "${said[0]}"`);
+    }
+    await broken.close();
+
     // Native and browser agree bit for bit: the same seeded matches, played headless in the
     // page and by the native binary; on a difference, the first checkpoint where they part.
-    const native = nativeBinary();
     figures.fingerprint_ms = [];
     for (const [size, games, cycles, seed] of FINGERPRINTS) {
       const args = [size, games, cycles, seed, 100];
