@@ -10,7 +10,9 @@
 //!   and 95 % interval of `d(g)`;
 //! - `gain.csv`: per arm, team size, algorithm and opponent, `d(0)`, `d(last)` and the gain
 //!   (the mean and interval of the per-seed differences), with a verdict on "the gain is
-//!   positive";
+//!   positive"; then the *late gain*, the mean of `d` over the last [`LATE_CHECKPOINTS`]
+//!   checkpoints minus `d(0)`, a steadier reading of the end of training than one
+//!   checkpoint's 20 games (not the verdict's: SPEC section 7 defines the gain at the end);
 //! - `plots/gain-size-NN` (base arm) and `plots/gain-ARM-size-NN`: `d(g)` against games
 //!   trained, one line and band per algorithm and opponent.
 
@@ -21,6 +23,9 @@ use super::{
 };
 use crate::experiment::plot::Band;
 use crate::logic::config::TeamKind;
+
+/// Checkpoints the late gain averages over, the last one included.
+pub const LATE_CHECKPOINTS: usize = 3;
 
 /// One checkpoint of one learning curve: the frozen goal difference per game over seeds.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +63,9 @@ pub struct Gain {
     pub gain: MeanCi,
     /// Whether the gain is positive with its 95 % interval above 0.
     pub verdict: Verdict,
+    /// The late gain (see the module), per seed, over seeds; `None` with fewer than
+    /// [`LATE_CHECKPOINTS`] checkpoints after game 0.
+    pub late: Option<MeanCi>,
 }
 
 /// Run `r`'s learning gain for algorithm `alg` against `opponent`: its frozen goal
@@ -65,6 +73,19 @@ pub struct Gain {
 /// that at game 0.
 pub fn run_gain(m: &Manifest, r: &RunData, alg: usize, opponent: TeamKind) -> Option<f64> {
     Some(r.frozen_diff(alg, opponent, m.games)? - r.frozen_diff(alg, opponent, 0)?)
+}
+
+/// Run `r`'s late gain for algorithm `alg` against `opponent`: the mean of its frozen goal
+/// difference per game over the last [`LATE_CHECKPOINTS`] checkpoints minus that at game 0.
+pub fn run_late_gain(m: &Manifest, r: &RunData, alg: usize, opponent: TeamKind) -> Option<f64> {
+    let checkpoints = m.eval.checkpoints(m.games);
+    let after: Vec<u32> = checkpoints.into_iter().filter(|&g| g > 0).collect();
+    let tail = after.get(after.len().checked_sub(LATE_CHECKPOINTS)?..)?;
+    let mut sum = 0.0;
+    for &g in tail {
+        sum += r.frozen_diff(alg, opponent, g)?;
+    }
+    Some(sum / tail.len() as f64 - r.frozen_diff(alg, opponent, 0)?)
 }
 
 /// Every arm's frozen goal difference per checkpoint, by arm, team size, algorithm,
@@ -117,6 +138,10 @@ pub fn gains(m: &Manifest, runs: &[RunData]) -> Vec<Gain> {
                         .iter()
                         .filter_map(|r| run_gain(m, r, alg, opponent))
                         .collect();
+                    let late: Vec<f64> = rs
+                        .iter()
+                        .filter_map(|r| run_late_gain(m, r, alg, opponent))
+                        .collect();
                     let (Some(initial), Some(last), Some(gain)) = (
                         MeanCi::of(&at(0)),
                         MeanCi::of(&at(m.games)),
@@ -133,6 +158,7 @@ pub fn gains(m: &Manifest, runs: &[RunData]) -> Vec<Gain> {
                         last,
                         verdict: verdict_positive(&gain),
                         gain,
+                        late: MeanCi::of(&late),
                     });
                 }
             }
@@ -188,6 +214,9 @@ pub fn gain_csv(r: &Report) -> Vec<u8> {
         }
     }
     header.push("verdict".into());
+    for col in ["mean", "ci_low", "ci_high"] {
+        header.push(format!("late_gain_{col}"));
+    }
     let rows = r
         .gains
         .iter()
@@ -203,6 +232,7 @@ pub fn gain_csv(r: &Report) -> Vec<u8> {
                 row.extend(ci_cells(Some(x)));
             }
             row.push(g.verdict.code().into());
+            row.extend(ci_cells(g.late.as_ref()));
             row
         })
         .collect();

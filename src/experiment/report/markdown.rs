@@ -8,9 +8,9 @@ use super::arms::focus_algorithm;
 use super::curves::arm_curves_plot_stem;
 use super::table2::{TABLE2_PLOT_STEM, TABLE2_TEAM_SIZE, Table2Source};
 use super::{
-    ClaimKind, Manifest, PEAK_HALF_WINDOW, Report, RunData, Timing, algorithm_name, arm_name,
-    curves_plot_stem, eval_algorithms, gain_plot_stem, opponent_name, pm, pm_or_dash,
-    reference_opponent, training_window,
+    ClaimKind, LATE_CHECKPOINTS, Manifest, PEAK_HALF_WINDOW, Report, RunData, Timing,
+    algorithm_name, arm_name, curves_plot_stem, eval_algorithms, gain_plot_stem, opponent_name, pm,
+    pm_or_dash, reference_opponent, training_window,
 };
 
 /// Per team size: the runs' summed seconds (each run is single-threaded, every arm
@@ -189,26 +189,29 @@ fn gain_section(s: &mut String, r: &Report) {
          games) at game 0 (untrained tables), after all {} games, and its gain, the per-seed \
          difference of the two (`gain.csv`, every arm; every checkpoint in \
          `learning_gain.csv`). Verdict: *reproduced* when the gain's interval lies above \
-         zero.\n",
+         zero. *Late gain*: the mean over the last {LATE_CHECKPOINTS} checkpoints minus game \
+         0, per seed, a steadier reading of the end of training than one checkpoint (not \
+         the verdict's).\n",
         m.games
     );
     for &n in &m.team_sizes {
         let _ = writeln!(s, "### {n} v {n}\n");
         let _ = writeln!(
             s,
-            "| algorithm | opponent | at game 0 | after {} games | gain | verdict |\n| --- | --- | --- | --- | --- | --- |",
+            "| algorithm | opponent | at game 0 | after {} games | gain | verdict | late gain |\n| --- | --- | --- | --- | --- | --- | --- |",
             m.games
         );
         for g in r.gains.iter().filter(|g| g.arm == 0 && g.team_size == n) {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | **{}** |",
+                "| {} | {} | {} | {} | {} | **{}** | {} |",
                 algorithm_name(m.matchup[g.alg]),
                 opponent_name(g.opponent),
                 pm(&g.initial, 2),
                 pm(&g.last, 2),
                 pm(&g.gain, 2),
-                g.verdict.label()
+                g.verdict.label(),
+                pm_or_dash(g.late.as_ref(), 2)
             );
         }
         let _ = writeln!(

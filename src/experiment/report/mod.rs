@@ -56,7 +56,8 @@ pub use curves::{
     training_window,
 };
 pub use gain::{
-    Gain, GainPoint, gain_csv, gain_plot, gain_plot_stem, gains, learning_gain, learning_gain_csv,
+    Gain, GainPoint, LATE_CHECKPOINTS, gain_csv, gain_plot, gain_plot_stem, gains, learning_gain,
+    learning_gain_csv, run_late_gain,
 };
 pub use markdown::{markdown, size_timings};
 pub use table2::{

@@ -250,13 +250,16 @@ fn learning_gain_and_its_verdicts_follow_the_checkpoints() {
     assert_eq!(
         lines.next().unwrap(),
         "arm,team_size,algorithm,opponent,seeds,initial_mean,initial_ci_low,initial_ci_high,\
-         final_mean,final_ci_low,final_ci_high,gain_mean,gain_ci_low,gain_ci_high,verdict"
+         final_mean,final_ci_low,final_ci_high,gain_mean,gain_ci_low,gain_ci_high,verdict,\
+         late_gain_mean,late_gain_ci_low,late_gain_ci_high"
     );
+    // Checkpoints 0, 2 and 4: two after game 0, too few for a late gain (empty cells).
+    assert!(r.gains.iter().all(|g| g.late.is_none()));
     assert!(
         lines.next().unwrap().starts_with("base,1,aspl,scripted,3,"),
         "{csv}"
     );
-    assert!(csv.contains(",reproduced\n") && csv.contains(",not_reproduced\n"));
+    assert!(csv.contains(",reproduced,,,\n") && csv.contains(",not_reproduced,,,\n"));
     let lg = String::from_utf8(learning_gain_csv(&r)).unwrap();
     assert!(lg.starts_with(
         "arm,team_size,algorithm,opponent,games_trained,seeds,goal_diff_mean,ci_low,ci_high\n\
@@ -264,6 +267,30 @@ fn learning_gain_and_its_verdicts_follow_the_checkpoints() {
     ));
     assert_eq!(lg.lines().count(), 49);
     assert!(lg.contains("\nv,5,q,aspl,4,3,"));
+}
+
+#[test]
+fn the_late_gain_averages_the_last_three_checkpoints() {
+    let mut m = manifest(true, true);
+    m.eval.every = 1;
+    let r = compute_from(m.clone(), &runs(&m)).unwrap();
+    let g = |arm: usize, alg: usize| {
+        r.gains
+            .iter()
+            .find(|g| (g.arm, g.team_size, g.alg, g.opponent) == (arm, 5, alg, TeamKind::Scripted))
+            .unwrap()
+    };
+    // ASPL's d rises 0.25 a game: checkpoints 2, 3, 4 average 0.75 above game 0's.
+    close(g(0, 0).late.as_ref().unwrap(), &[0.75, 0.75, 0.75]);
+    // The variant's extra 1 + wobble at the last checkpoint counts a third.
+    close(
+        g(1, 0).late.as_ref().unwrap(),
+        &[0.0, 0.1, -0.05].map(|w| 0.75 + (1.0 + w) / 3.0),
+    );
+    // Q's d is flat: no late gain either.
+    assert!(g(0, 1).late.as_ref().unwrap().mean.abs() < 1e-9);
+    let md = markdown::markdown(&r, &runs(&m), &Timing::default());
+    assert!(md.contains("| late gain |"), "{md}");
 }
 
 #[test]
