@@ -551,6 +551,7 @@ impl Front {
             UiAction::OpenReplayBytes(name, bytes) => self.open_replay(name, &bytes),
             UiAction::CloseReplay => {
                 self.replay = None;
+                self.rerun = None;
                 self.fit_selection();
             }
             UiAction::SeekReplay(i) => {
@@ -656,8 +657,10 @@ impl Front {
             });
             return Ok(());
         }
-        self.draft = config;
+        let before = std::mem::replace(&mut self.draft, config);
         if !self.rebuild() {
+            // rebuild's message says why; the match and the panel stay as they were.
+            self.draft = before;
             return Ok(());
         }
         for (team, p) in Team::BOTH.into_iter().zip(policies.0) {
@@ -682,12 +685,13 @@ impl Front {
         self.rerun.as_ref().map(|r| (r.played(), r.game()))
     }
 
-    /// Plays the next game of the re-simulation under way; its last is watched.
-    fn step_rerun(&mut self) {
+    /// Plays the re-simulation under way until `deadline`; once its game is over, it is
+    /// watched.
+    fn step_rerun(&mut self, deadline: Instant) {
         let Some(rerun) = &mut self.rerun else {
             return;
         };
-        match rerun.step() {
+        match rerun.step(Some(deadline)) {
             Some(replay) => {
                 self.rerun = None;
                 self.watch("the re-simulation".to_string(), replay);
@@ -720,6 +724,9 @@ impl Front {
             self.fail(format!("{name}: the replay has no frames"));
             return;
         }
+        // A replay opened (by the person, or a re-simulation's own) ends any re-simulation.
+        self.rerun = None;
+        self.pending_cycles = 0;
         let h = &r.header;
         self.message = Some(Message {
             text: format!(
@@ -800,7 +807,7 @@ impl Front {
     pub fn advance(&mut self, real_dt: Duration, budget: Duration) -> u32 {
         self.frame += 1;
         if self.rerun.is_some() {
-            self.step_rerun();
+            self.step_rerun(Instant::now() + budget);
             return 0;
         }
         if let Some(r) = &mut self.replay {

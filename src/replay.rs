@@ -647,20 +647,23 @@ impl Replay {
     }
 
     /// A digest of the play (every frame and the end record as the file encodes them, not
-    /// the header), 16 hex digits: two replays of the same play agree on it whatever their
-    /// headers say (a re-simulation names a URL where `eval` names a path).
+    /// the header): the first 8 bytes of their BLAKE3 hash, 16 hex digits. Two replays of the
+    /// same play agree on it whatever their headers say (a re-simulation names a URL where
+    /// `eval` names a path), on every build and target.
     pub fn digest(&self) -> String {
-        use std::hash::Hasher;
-        let mut h = std::hash::DefaultHasher::new();
+        let mut h = blake3::Hasher::new();
         let mut buf = Vec::new();
         let records = self.frames.iter().cloned().map(Record::Frame);
         for r in records.chain([Record::End(self.end.clone())]) {
             buf.clear();
             buf = postcard::to_extend(&r, buf).expect("a record always serializes");
-            h.write_u32(buf.len() as u32);
-            h.write(&buf);
+            h.update(&(buf.len() as u32).to_le_bytes());
+            h.update(&buf);
         }
-        format!("{:016x}", h.finish())
+        h.finalize().as_bytes()[..8]
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
     }
 
     /// What the replay holds, as JSON for a person or a script: the header without the

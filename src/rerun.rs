@@ -5,6 +5,7 @@
 //! browser: the same seed gives the same bits on both). The browser's
 //! `?config=URL&blue=URL&yellow=URL&game=N` is one (see the README).
 
+use bevy::platform::time::Instant;
 use thiserror::Error;
 
 use crate::files::{parse_policy, text_of};
@@ -67,18 +68,21 @@ pub fn read_policy(
 }
 
 /// A re-simulation under way: the games before the wanted one are played, then that one is
-/// recorded. [`Rerun::step`] plays one game at a time, so a page can stay responsive.
+/// recorded. [`Rerun::step`] plays up to a deadline, so a page can stay responsive; where
+/// it stops only decides how much runs now, never what is computed.
 pub struct Rerun {
     session: Session,
     config: SimConfig,
     sources: PerTeam<String>,
     game: u32,
+    /// Each team's games trained when the shown game began, once it has.
+    started: Option<PerTeam<Option<u64>>>,
 }
 
 impl Rerun {
     /// Game `game` (0-based) of `config`'s frozen match with `policies` (each with the source
     /// it came from: a path or a URL; a learning team without one starts from fresh tables,
-    /// as `eval` does).
+    /// as `eval` does). The policies must fit `config` ([`read_policy`] checks a file's).
     pub fn new(
         config: SimConfig,
         policies: PerTeam<Option<(String, TeamPolicy)>>,
@@ -117,6 +121,7 @@ impl Rerun {
             config,
             sources,
             game,
+            started: None,
         })
     }
 
@@ -135,34 +140,52 @@ impl Rerun {
         self.session.log().len() as u32
     }
 
-    /// Plays the next game; the replay once it was game [`Rerun::game`].
-    pub fn step(&mut self) -> Option<Replay> {
-        let game = self.played();
-        if game < self.game {
-            self.session.play_game();
+    /// Plays on until `deadline` (the first decision-cycle boundary past it; `None`: to the
+    /// end); the replay once game [`Rerun::game`] is over.
+    pub fn step(&mut self, deadline: Option<Instant>) -> Option<Replay> {
+        // Every game lasts its cycles exactly (the referee ends it there), so game g is
+        // steps g·P to (g + 1)·P of the session.
+        let per_game =
+            u64::from(self.config.cycles_per_game) * u64::from(self.config.steps_per_cycle);
+        let start = u64::from(self.game) * per_game;
+        let end = start + per_game;
+        let per_cycle = self.config.steps_per_cycle;
+        let run_to = |session: &mut Session, to: u64| {
+            let n = u32::try_from(to.saturating_sub(session.steps())).unwrap_or(u32::MAX);
+            // A deadline already past still lets one cycle run: every call makes progress.
+            if n > 0 && session.step_until(Some(n), deadline, |_| {}) == 0 {
+                session.step_until(Some(n.min(per_cycle)), None, |_| {});
+            }
+            session.steps() >= to
+        };
+        if !run_to(&mut self.session, start) {
             return None;
         }
-        let started = self
-            .session
-            .policies()
-            .each_ref()
-            .map(|p| p.as_ref().map(|p| p.games_trained));
-        self.session.start_recording();
-        self.session.play_game();
+        if self.started.is_none() {
+            debug_assert_eq!(self.played(), self.game, "game {} starts here", self.game);
+            self.started = Some(
+                self.session
+                    .policies()
+                    .each_ref()
+                    .map(|p| p.as_ref().map(|p| p.games_trained)),
+            );
+            self.session.start_recording();
+        }
+        if !run_to(&mut self.session, end) {
+            return None;
+        }
         let frames = self.session.stop_recording();
+        let started = self.started.take().expect("set when the game began");
         let teams = PerTeam::from_fn(|t| {
             let tables = started[t].map(|games| (self.sources[t].clone(), games));
             TeamInfo::of(&self.config, t, self.session.learning(t), tables)
         });
-        Some(Replay::of_game(&self.config, game, teams, frames))
+        Some(Replay::of_game(&self.config, self.game, teams, frames))
     }
 
     /// Plays to the end and gives the replay.
     pub fn finish(mut self) -> Replay {
-        loop {
-            if let Some(r) = self.step() {
-                return r;
-            }
-        }
+        self.step(None)
+            .expect("without a deadline it plays to the end")
     }
 }

@@ -397,8 +397,9 @@ fn a_link_sets_up_the_match_or_re_simulates_a_game_of_it() {
     assert_eq!((f.config().blue.size, f.config().seed), (5, 4));
     assert_eq!(f.config().cycles_per_game, 150);
     assert!(f.policies()[Team::Blue].as_ref().unwrap().games_trained > 0);
-    // A game to re-simulate: one game a frame, then it is watched; it is the game a
-    // re-simulation plays on its own (which tests/replay.rs checks against `eval`).
+    // A game to re-simulate: it runs within each frame's budget, then it is watched; it is
+    // the game a re-simulation plays on its own (which tests/replay.rs checks against
+    // `eval`).
     let link = Setup {
         config: config.clone(),
         policies: PerTeam::new(Some(blue.clone()), None),
@@ -417,12 +418,26 @@ fn a_link_sets_up_the_match_or_re_simulates_a_game_of_it() {
             .starts_with("re-simulating game 3 of seed 8")
     );
     let frame = Duration::from_millis(16);
-    f.advance(frame, frame);
-    f.advance(frame, frame);
-    assert_eq!(f.rerun_progress(), Some((2, 2)));
-    assert!(f.replay.is_none());
-    f.advance(frame, frame);
-    assert_eq!(f.rerun_progress(), None);
+    let mut frames = 0;
+    let mut seen = Vec::new();
+    while let Some((played, _)) = f.rerun_progress() {
+        assert_eq!(
+            f.advance(frame, Duration::from_millis(1)),
+            0,
+            "the live match waits"
+        );
+        seen.push(played);
+        frames += 1;
+        assert!(frames < 10_000, "the re-simulation ends");
+    }
+    assert!(
+        frames > 3,
+        "a frame's budget runs part of it ({frames} frames)"
+    );
+    assert!(
+        seen.windows(2).all(|w| w[0] <= w[1]) && seen.contains(&2),
+        "{seen:?}"
+    );
     let p = f.replay.as_ref().expect("the game is watched");
     assert_eq!((p.replay.frames.len(), p.replay.header.game), (150, 2));
     let mut e = c.clone();
@@ -441,6 +456,15 @@ fn a_link_sets_up_the_match_or_re_simulates_a_game_of_it() {
         "{:?}",
         f.message
     );
+    // Closing the replay view (or opening a replay) ends a re-simulation under way.
+    let mut g = front();
+    g.set_up(link.clone());
+    g.advance(frame, Duration::from_millis(1));
+    assert!(g.rerun_progress().is_some());
+    g.apply(UiAction::CloseReplay);
+    assert!(g.rerun_progress().is_none() && g.replay.is_none());
+    g.advance(frame, frame);
+    assert!(g.replay.is_none(), "nothing opens later");
     // A broken link is a message and changes nothing.
     for (setup, needle) in [
         (

@@ -198,6 +198,21 @@ fn a_rerun_is_the_game_eval_records() {
         recorded.digest(),
         "the digest leaves the header out"
     );
+    // Played a little at a time (a page's frames: here one cycle a call, the deadline
+    // always past), it is the same game.
+    let mut stepped = Rerun::new(e.clone(), tables(), 2).unwrap();
+    let mut calls = 0;
+    let again = loop {
+        calls += 1;
+        if let Some(r) = stepped.step(Some(bevy::platform::time::Instant::now())) {
+            break r;
+        }
+    };
+    assert!(
+        (850..=900).contains(&calls),
+        "about a cycle a call over 900 cycles: {calls}"
+    );
+    assert!(again.frames == r.frames && again.header == r.header);
     // The digest tells plays apart: game 1 is another.
     let game1 = Rerun::new(e.clone(), tables(), 1).unwrap().finish();
     assert_ne!(game1.digest(), r.digest());

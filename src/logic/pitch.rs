@@ -223,10 +223,11 @@ impl Pitch {
 /// Kick-off (and home) positions of a team of `n` robots, in world coordinates, index 0 being
 /// robot number 1.
 ///
-/// With `keeper`, robot 1 starts in goal (see [`crate::logic::RuleConfig::keeper_from`]). The field players are dealt round-robin onto up to
-/// three lines (forwards at a quarter of the half, midfield at a half, defence at three
-/// quarters), each line spread evenly across the width, so any team size from 1 to 11 gets a
-/// sensible shape without a table per size.
+/// With `keeper`, robot 1 starts in goal (see
+/// [`RuleConfig::keeper_from`](crate::logic::aspl::RuleConfig::keeper_from)). The field
+/// players are dealt round-robin onto up to three lines (forwards at a quarter of the half,
+/// midfield at a half, defence at three quarters), each line spread evenly across the width,
+/// so any team size from 1 to 11 gets a sensible shape without a table per size.
 pub fn formation(pitch: &Pitch, team: Team, n: usize, keeper: bool) -> Vec<Vec2> {
     let hl = pitch.half_length();
     let hw = pitch.half_width();
