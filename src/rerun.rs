@@ -125,11 +125,6 @@ impl Rerun {
         })
     }
 
-    /// The config it plays.
-    pub fn config(&self) -> &SimConfig {
-        &self.config
-    }
-
     /// The game this re-simulation shows.
     pub fn game(&self) -> u32 {
         self.game
