@@ -81,7 +81,7 @@ fn open_window(options: aspl_soccer::app::AppOptions) -> Result<()> {
     ) {
         anyhow::bail!(problem);
     }
-    let exit = aspl_soccer::app::run(options);
+    let exit = aspl_soccer::app::run(options, aspl_soccer::front::Front::with_embedded_policies());
     anyhow::ensure!(exit.is_success(), "the app stopped with an error");
     Ok(())
 }

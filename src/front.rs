@@ -36,10 +36,20 @@ pub const DEFAULT_REPLAY_PATH: &str = "aspl-soccer.replay.gz";
 
 /// The trained policies the app starts with, gzipped policy files: `scripts/train-assets.sh`
 /// makes them with `aspl-soccer train` (ASPL blue against pure-Q yellow, 5 v 5) and they are
-/// compiled in, so the desktop and the browser app need no files to show trained play.
+/// compiled into the native binary, so the desktop app needs no files to show trained play.
+/// The browser build fetches the same files from beside the page instead
+/// ([`SITE_POLICIES`]): they are most of a megabyte the module need not carry.
+#[cfg(not(target_arch = "wasm32"))]
 pub static EMBEDDED_POLICIES: [&[u8]; 2] = [
     include_bytes!("../assets/policies/blue.policy.json.gz"),
     include_bytes!("../assets/policies/yellow.policy.json.gz"),
+];
+
+/// Where the site serves the trained policies, relative to the page (`web/build.sh` copies
+/// `assets/policies` there): blue's, then yellow's.
+pub const SITE_POLICIES: [&str; 2] = [
+    "policies/blue.policy.json.gz",
+    "policies/yellow.policy.json.gz",
 ];
 
 /// The frozen checkpoint evaluation of the embedded policies' training run (its
@@ -52,11 +62,6 @@ pub fn parse_eval_csv(text: &str) -> Result<Vec<EvalRow>, String> {
         .deserialize()
         .collect::<Result<_, _>>()
         .map_err(|e| format!("not a valid eval.csv: {e}"))
-}
-
-/// The text of an embedded (gzipped) policy file.
-pub fn embedded_policy_text(team: Team) -> std::io::Result<String> {
-    text_of(EMBEDDED_POLICIES[team.index()])
 }
 
 /// How fast the simulation runs against the wall clock.
@@ -317,13 +322,23 @@ impl Front {
     /// learning on from where their training stopped (β at its end value): Boltzmann choice
     /// at the trained β stays close to the trained policy. Frozen greedy play ("train live"
     /// off) is varied by the world's noise alone.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn with_embedded_policies() -> Front {
+        Front::with_trained_policies(PerTeam::from_fn(|t| {
+            Ok(EMBEDDED_POLICIES[t.index()].to_vec())
+        }))
+    }
+
+    /// The app's first match with the trained policies' files (gzipped or not, each or the
+    /// reason it could not be had): a team whose file is missing or no longer fits the code
+    /// starts untrained, and the match says so.
+    pub fn with_trained_policies(files: PerTeam<Result<Vec<u8>, String>>) -> Front {
         let config = SimConfig::default();
         let loaded = PerTeam::from_fn(|t| {
-            let text = embedded_policy_text(t).map_err(|e| e.to_string())?;
+            let file = files[t].as_ref().map_err(Clone::clone)?;
+            let text = text_of(file).map_err(|e| e.to_string())?;
             parse_policy(&text, &config, t).map_err(|e| e.to_string())
         });
-        // A build whose embedded files no longer fit the code starts untrained, and says so.
         let failed: Vec<String> = loaded
             .pairs()
             .filter_map(|(t, r)| r.as_ref().err().map(|e| format!("{}: {e}", t.name())))
@@ -331,7 +346,7 @@ impl Front {
         let ok = loaded.each_ref().map(Result::is_ok);
         let mut front =
             Front::new(config, loaded.map(Result::ok)).expect("the default config is valid");
-        // The record belongs to the embedded policies: only the teams that loaded keep it.
+        // The record belongs to the trained policies: only the teams that loaded keep it.
         front.eval_curve = parse_eval_csv(EMBEDDED_EVAL_CSV)
             .unwrap_or_default()
             .into_iter()
@@ -339,7 +354,7 @@ impl Front {
             .collect();
         if !failed.is_empty() {
             front.fail(format!(
-                "the embedded trained policies did not load, starting untrained ({})",
+                "the trained policies did not load, starting untrained ({})",
                 failed.join("; ")
             ));
         }

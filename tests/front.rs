@@ -284,6 +284,43 @@ fn the_app_starts_on_the_embedded_trained_policies_learning_on() {
 }
 
 #[test]
+fn a_trained_policy_that_cannot_be_had_leaves_its_team_untrained_and_says_why() {
+    // The browser fetches the trained policies: one that did not arrive, or arrived cut
+    // short, leaves that team on fresh tables (and out of the eval plot); the other loads.
+    use aspl_soccer::front::EMBEDDED_POLICIES;
+    let blue = EMBEDDED_POLICIES[0].to_vec();
+    let f = Front::with_trained_policies(PerTeam::new(
+        Ok(blue.clone()),
+        Err("cannot fetch policies/yellow.policy.json.gz: HTTP 404".into()),
+    ));
+    assert_eq!(
+        error_text(&f),
+        "the trained policies did not load, starting untrained (yellow: cannot fetch \
+         policies/yellow.policy.json.gz: HTTP 404)"
+    );
+    assert!(f.policies()[Team::Blue].as_ref().unwrap().games_trained >= 100);
+    assert_eq!(
+        f.policies()[Team::Yellow].as_ref().unwrap().games_trained,
+        0
+    );
+    assert!(f.eval_curve.iter().all(|r| r.team == Team::Blue) && !f.eval_curve.is_empty());
+
+    let f = Front::with_trained_policies(PerTeam::new(
+        Ok(blue[..blue.len() / 2].to_vec()),
+        Ok(EMBEDDED_POLICIES[1].to_vec()),
+    ));
+    assert!(error_text(&f).contains("(blue: "), "{:?}", f.message);
+    assert_eq!(f.policies()[Team::Blue].as_ref().unwrap().games_trained, 0);
+    assert!(f.policies()[Team::Yellow].as_ref().unwrap().games_trained >= 100);
+    // The same files as the embedded ones make the same first match.
+    let a = Front::with_trained_policies(PerTeam::from_fn(|t| {
+        Ok(EMBEDDED_POLICIES[t.index()].to_vec())
+    }));
+    assert!(a.message.is_none(), "{:?}", a.message);
+    assert_eq!(a.policies(), Front::with_embedded_policies().policies());
+}
+
+#[test]
 fn policy_files_may_be_gzipped_and_bad_bytes_are_named() {
     use aspl_soccer::front::EMBEDDED_POLICIES;
     let mut f = Front::new(SimConfig::default(), PerTeam::new(None, None)).unwrap();

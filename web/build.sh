@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the browser app into web/dist: index.html, the JS glue (aspl_soccer.js) and the
-# module (aspl_soccer_bg.wasm). On a fresh machine it first installs what it needs: the
-# wasm32-unknown-unknown target (rustup) and wasm-bindgen-cli at the exact version of the
-# wasm-bindgen crate in Cargo.lock (cargo install).
+# Builds the browser app into web/dist: index.html, the JS glue (aspl_soccer.js), the
+# module (aspl_soccer_bg.wasm), the trained policies it starts with and the demo replay.
+# On a fresh machine it first installs what it needs: the wasm32-unknown-unknown target
+# (rustup) and wasm-bindgen-cli at the exact version of the wasm-bindgen crate in Cargo.lock
+# (cargo install).
 #
 #   web/build.sh          build (the cargo profile `web`: small, fat LTO)
 #   web/build.sh --ci     build with the profile `web-ci` instead: no LTO, many codegen
@@ -103,6 +104,10 @@ fi
 cp web/index.html "$stage/index.html"
 # The demo replay the page links to (?replay=replays/demo.replay.gz).
 cp -r web/replays "$stage/replays"
+# The trained policies the page starts with (src/front.rs, SITE_POLICIES): fetched, not
+# compiled into the module.
+mkdir -p "$stage/policies"
+cp assets/policies/blue.policy.json.gz assets/policies/yellow.policy.json.gz "$stage/policies/"
 # Replace the site one entry at a time (each a rename): the module and the glue (and any
 # JS snippets of the bindings) first, the page that loads them last. A file is replaced by
 # one rename; a folder (the bindings' snippets) is moved aside first.

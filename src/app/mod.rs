@@ -276,10 +276,10 @@ pub fn display_problem(
     }
 }
 
-/// Runs the app until its window closes (or `--frames` are done).
-pub fn run(options: AppOptions) -> AppExit {
-    let mut front = Front::with_embedded_policies();
-    // The embedded policies' failure (if any) outlives the options' rebuild.
+/// Runs the app until its window closes (or `--frames` are done), starting from `front`
+/// ([`Front::with_embedded_policies`] on the desktop, the site's files in the browser).
+pub fn run(options: AppOptions, mut front: Front) -> AppExit {
+    // The trained policies' failure (if any) outlives the options' rebuild.
     let startup = front.message.clone().filter(|m| m.error);
     if let Some(n) = options.team_size {
         front.apply(UiAction::SetTeamSize(n));

@@ -14,8 +14,11 @@
 //! - `?replay=URL` fetches a replay (relative to the page) and opens it;
 //!   `data-aspl-replay` on `<body>` says `frame/frames cycle` while one is open, and
 //!   `data-aspl-replay-digest` its [`crate::replay::Replay::digest`].
+//! - The trained policies the match starts with are fetched from beside the page
+//!   ([`crate::front::SITE_POLICIES`]) before the app starts; one that cannot be had leaves
+//!   its team untrained, and the panel says why.
 //! - `?config=URL&blue=URL&yellow=URL&seed=N` fetches a config and policies (`embedded`: the
-//!   app's own policy of that side) and plays them live; with `game=N` it re-simulates game N
+//!   site's own trained policy of that side) and plays them live; with `game=N` it re-simulates game N
 //!   of their frozen, greedy match instead (what `aspl-soccer eval --record all` records as
 //!   `game-00000N.replay.gz`, bit for bit) and opens it as a replay; `data-aspl-rerun` says
 //!   `played/N` meanwhile. See [`crate::front::Setup`].
@@ -103,13 +106,20 @@ pub fn request(r: Request) {
     REQUESTS.with(|q| q.borrow_mut().push(r));
 }
 
-/// Starts the app with the options in the page's URL.
+/// Starts the app with the options in the page's URL, once the site's trained policies
+/// have arrived (or failed to).
 pub fn start() {
     let options = options_from_url();
     for p in &options.problems {
         web_sys::console::warn_1(&format!("aspl-soccer: {p}").into());
     }
-    super::run(options);
+    wasm_bindgen_futures::spawn_local(async move {
+        let mut files = PerTeam::new(Err(String::new()), Err(String::new()));
+        for team in Team::BOTH {
+            files[team] = fetch_bytes(crate::front::SITE_POLICIES[team.index()]).await;
+        }
+        super::run(options, Front::with_trained_policies(files));
+    });
 }
 
 fn window() -> Option<web_sys::Window> {
@@ -307,8 +317,9 @@ pub fn fetch_setup(link: super::UrlSetup) {
                 let Some(url) = &link.policies[team] else {
                     continue;
                 };
+                // `embedded`: the site's own (the browser's cache has it since the start).
                 let bytes = if url == "embedded" {
-                    crate::front::EMBEDDED_POLICIES[team.index()].to_vec()
+                    fetch_bytes(crate::front::SITE_POLICIES[team.index()]).await?
                 } else {
                     fetch_bytes(url).await?
                 };

@@ -184,6 +184,8 @@ async function main() {
     const urlMessage = await body('data-aspl-message');
     check((urlMessage || '').includes('`colour=red` in the URL is not understood'),
       `the panel names what the URL got wrong: "${urlMessage}"`);
+    // The trained policies are fetched from beside the page (policies/), not compiled in.
+    check(!(urlMessage || '').includes('did not load'), `the site's trained policies loaded: "${urlMessage}"`);
     figures.first_frame_ms = Number(await body('data-aspl-first-frame-ms'));
     figures.first_frame_wall_ms = Date.now() - started;
     log(`first frame ${figures.first_frame_ms} ms after navigation (${figures.first_frame_wall_ms} ms by the test's clock)`);
@@ -346,6 +348,18 @@ async function main() {
       check((said[0] || '').includes(expected) && !said[1], `the link ?${query} is refused by name: "${said[0]}"`);
     }
     await broken.close();
+    // A trained policy the site cannot serve leaves its team untrained, and the panel says so.
+    const untrained = await context.newPage();
+    await untrained.route('**/policies/yellow.policy.json.gz', (r) => r.fulfill({ status: 404, body: 'gone' }));
+    await untrained.goto(url);
+    const lost = 'the trained policies did not load, starting untrained (yellow: cannot fetch policies/yellow.policy.json.gz: HTTP 404)';
+    await untrained.waitForFunction((e) => (document.body.getAttribute('data-aspl-message') || '').includes(e),
+      lost, { timeout: 60_000 }).catch(() => {});
+    const said = await untrained.evaluate(() => [document.body.getAttribute('data-aspl-message'),
+      document.body.getAttribute('data-aspl-frames')]);
+    check((said[0] || '').includes(lost) && Number(said[1]) > 0,
+      `without the site's yellow policy the page starts, untrained: "${said[0]}"`);
+    await untrained.close();
 
     // Native and browser agree bit for bit: the same seeded matches, played headless in the
     // page and by the native binary; on a difference, the first checkpoint where they part.
