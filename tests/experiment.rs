@@ -40,6 +40,7 @@ fn options(out: &Path, jobs: usize, shard: Option<Shard>) -> ExperimentOptions {
         shard,
         progress: false,
         record: Default::default(),
+        reuse: Vec::new(),
     }
 }
 
@@ -384,6 +385,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         shard: None,
         progress: false,
         record: Default::default(),
+        reuse: Vec::new(),
     };
     let o = experiment(&opts).unwrap();
     assert_eq!(o.ran, 8, "2 arms × 2 sizes × 2 seeds");
@@ -609,6 +611,104 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
 }
 
 #[test]
+fn an_arm_takes_the_base_runs_of_an_earlier_experiment() {
+    use aspl_soccer::experiment::reusable_run;
+    let dir = tempfile::tempdir().unwrap();
+    // An ablation round as `--variant fast=… --reuse A` runs it: A played the base alone.
+    let full = eval_manifest();
+    let base_only = |sizes: &[usize]| {
+        Manifest::new(
+            &full.config,
+            sizes,
+            full.seeds,
+            full.games,
+            full.block,
+            full.matchup,
+            full.eval.clone(),
+            Vec::new(),
+        )
+        .unwrap()
+    };
+    let opts = |m: Manifest, out: PathBuf, reuse: Vec<PathBuf>| ExperimentOptions {
+        manifest: m,
+        out,
+        jobs: 2,
+        shard: None,
+        progress: false,
+        record: Default::default(),
+        reuse,
+    };
+    let a = dir.path().join("a");
+    // A has only size 1: B's size-5 base runs are played, its size-1 ones taken.
+    let o = experiment(&opts(base_only(&[1]), a.clone(), vec![])).unwrap();
+    assert_eq!(o.ran, 2);
+    let b = dir.path().join("b");
+    let o = experiment(&opts(full.clone(), b.clone(), vec![a.clone()])).unwrap();
+    let mut taken: Vec<_> = o
+        .reused
+        .iter()
+        .map(|(r, d)| (r.as_str(), d.clone()))
+        .collect();
+    taken.sort();
+    assert_eq!(
+        taken,
+        [("size-01-seed-0", a.clone()), ("size-01-seed-1", a.clone())]
+    );
+    assert_eq!(
+        (o.ran, o.skipped),
+        (6, 0),
+        "2 arms × 2 sizes × 2 seeds, 2 taken"
+    );
+    for f in ["curve.csv", "eval.csv", "summary.json"] {
+        for seed in 0..2 {
+            let run = format!("runs/size-01-seed-{seed}/{f}");
+            assert_eq!(read(b.join(&run)), read(a.join(&run)), "{run}");
+        }
+    }
+    // The report is the one of the whole experiment played in one go.
+    let c = dir.path().join("c");
+    let o = experiment(&opts(full.clone(), c.clone(), vec![])).unwrap();
+    assert!(o.reused.is_empty() && o.ran == 8);
+    for f in ["curves.csv", "gain.csv", "arms.csv", "learning_gain.csv"] {
+        assert_eq!(read(b.join(f)), read(c.join(f)), "{f}");
+    }
+    assert_eq!(csv_maps(b.join("arms.csv")).len(), 4, "2 arms × 2 sizes");
+    // A run is taken only where it is the same run: another evaluation seed, other games,
+    // another config or a run that is not finished is played instead.
+    let a_m = Manifest::load(&a).unwrap();
+    let r = full
+        .runs()
+        .into_iter()
+        .find(|r| r.arm == 0 && r.team_size == 1)
+        .unwrap();
+    assert!(reusable_run(&full, r, &a, &a_m).unwrap().is_some());
+    let mut other_eval = full.clone();
+    other_eval.eval.seed += 1;
+    assert!(reusable_run(&other_eval, r, &a, &a_m).unwrap().is_none());
+    let mut other_games = full.clone();
+    other_games.games += 1;
+    assert!(reusable_run(&other_games, r, &a, &a_m).unwrap().is_none());
+    let variant = full
+        .runs()
+        .into_iter()
+        .find(|r| r.arm == 1 && r.team_size == 1)
+        .unwrap();
+    assert!(reusable_run(&full, variant, &a, &a_m).unwrap().is_none());
+    fs::remove_file(a.join("runs/size-01-seed-0/summary.json")).unwrap();
+    assert!(reusable_run(&full, r, &a, &a_m).unwrap().is_none());
+    // A folder that is not an experiment is named, and nothing is written.
+    let d = dir.path().join("d");
+    let e = experiment(&opts(full, d.clone(), vec![dir.path().join("nowhere")]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("nowhere") && e.contains("experiment.json"),
+        "{e}"
+    );
+    assert!(!d.exists());
+}
+
+#[test]
 fn an_interrupted_experiment_resumes() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exp");
@@ -728,6 +828,10 @@ fn bad_input_is_refused_clearly() {
         tiny("a", &["--config", &p("bad.ron")]),
         &["bad.ron", "learning.gamma"],
     );
+    fails(
+        tiny("a", &["--reuse", &p("no-such-run")]),
+        &["no-such-run", "experiment.json"],
+    );
     assert!(
         !dir.path().join("a").exists(),
         "nothing written for bad input"
@@ -747,6 +851,17 @@ fn bad_input_is_refused_clearly() {
     );
     let o = run(tiny("exp2", &["--seed", "9"]));
     assert!(o.status.success());
+    // --reuse takes the finished run that is the same run, and says where it came from.
+    let o = run(tiny("exp3", &["--reuse", &p("exp2"), "--reuse", &p("exp")]));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        said.starts_with(&format!(
+            "0 runs played (0 of them redone), 1 taken from {}, ",
+            p("exp")
+        )),
+        "{said}"
+    );
     fails_with(
         &["merge", &p("exp"), &p("exp2"), "--out", &p("m")],
         &["exp2", "different experiment", "base_seed"],

@@ -334,6 +334,7 @@ const FIELDS: &[(&str, Setter)] = fields![
     potentials.opponent: f32, potentials.teammate: f32, potentials.ball: f32,
     potentials.goal: f32, potentials.min_distance_m: f32,
     rule.thresholds.possession_ar_b: f32, rule.thresholds.shoot_ar_g: f32,
+    rule.thresholds.shoot_zone: f32,
     rule.thresholds.press_rp_q: f32, rule.thresholds.avoid_rp_q: f32,
     rule.thresholds.defensive_zone: f32, rule.thresholds.pass_margin: f32,
     rule.home_follows_ball: f32, rule.keeper_from: usize,

@@ -88,6 +88,7 @@ fn an_experiment_resumes_inside_a_run(dir: &Path) {
         shard: None,
         progress: false,
         record: Default::default(),
+        reuse: Vec::new(),
     };
     experiment(&opts).unwrap();
     let r = m.runs()[0];

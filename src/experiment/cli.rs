@@ -61,6 +61,12 @@ pub struct ExperimentArgs {
     /// (the 10 s before each goal), every:N (games 0, N, 2N, … and the last) or last:N.
     #[arg(long, value_name = "PLAN", default_value = "none")]
     pub record: crate::run::RecordPlan,
+    /// An earlier experiment folder whose finished runs are copied instead of played where
+    /// one is the same run (the same full config, games, blocks and evaluation), e.g. the
+    /// base of an earlier round beside a new --variant (repeatable). The runs are
+    /// deterministic on one build: reuse folders made by the build you run.
+    #[arg(long, value_name = "DIR")]
+    pub reuse: Vec<PathBuf>,
     #[command(flatten)]
     pub eval: EvalArgs,
 }
@@ -181,6 +187,7 @@ impl ExperimentArgs {
             shard: self.shard,
             progress: !self.quiet,
             record: self.record,
+            reuse: self.reuse.clone(),
         })
     }
 
@@ -188,8 +195,20 @@ impl ExperimentArgs {
     pub fn run(&self) -> Result<(), ExperimentError> {
         let opts = self.options()?;
         let o = experiment(&opts)?;
+        let mut from: Vec<String> = Vec::new();
+        for (_, dir) in &o.reused {
+            let d = dir.display().to_string();
+            if !from.contains(&d) {
+                from.push(d);
+            }
+        }
+        let reused = if o.reused.is_empty() {
+            String::new()
+        } else {
+            format!(", {} taken from {}", o.reused.len(), from.join(", "))
+        };
         println!(
-            "{} runs played ({} of them redone), {} already finished, in {:.0} s on {} worker thread(s)",
+            "{} runs played ({} of them redone){reused}, {} already finished, in {:.0} s on {} worker thread(s)",
             o.ran, o.redone, o.skipped, o.wall_seconds, opts.jobs
         );
         match &o.report {

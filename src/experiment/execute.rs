@@ -164,6 +164,9 @@ pub struct ExperimentOptions {
     pub progress: bool,
     /// Which training games each run records, into its folder's `replays/`.
     pub record: crate::run::RecordPlan,
+    /// Experiment folders whose finished runs are taken instead of played where one is the
+    /// same run ([`reusable_run`]): an arm's base played once serves every later arm.
+    pub reuse: Vec<PathBuf>,
 }
 
 /// What `experiment` did.
@@ -173,6 +176,8 @@ pub struct ExperimentOutcome {
     pub ran: usize,
     /// Of those, runs redone because an earlier session left them unfinished.
     pub redone: usize,
+    /// Runs copied from the `reuse` folders instead of played: (run, the folder it came from).
+    pub reused: Vec<(String, PathBuf)>,
     /// Runs already finished, skipped.
     pub skipped: usize,
     /// Runs of the whole experiment not finished yet (other shards').
@@ -213,23 +218,45 @@ pub fn experiment(opts: &ExperimentOptions) -> Result<ExperimentOutcome, Experim
     if opts.jobs == 0 {
         return Err(ExperimentError::Invalid("--jobs must be at least 1".into()));
     }
+    let sources = opts
+        .reuse
+        .iter()
+        .map(|d| Ok((d, Manifest::load(d)?)))
+        .collect::<Result<Vec<_>, ExperimentError>>()?;
     claim_experiment_dir(&opts.out, m)?;
     let mut timing = Timing::load(&opts.out)?;
     let mut pending = Vec::new();
     let (mut skipped, mut redone) = (0, 0);
+    let mut reused = Vec::new();
     for r in m.shard_runs(opts.shard) {
-        match run_state(&opts.out, m, r)? {
-            RunState::Finished(_) => skipped += 1,
-            RunState::Missing => pending.push(r),
-            RunState::Unfinished(why) => {
-                if opts.progress {
-                    eprintln!("redoing {} ({why})", r.name_in(m));
-                }
-                clear_unfinished(&run_dir(&opts.out, m, r))?;
-                redone += 1;
-                pending.push(r);
+        let state = run_state(&opts.out, m, r)?;
+        if let RunState::Finished(_) = state {
+            skipped += 1;
+            continue;
+        }
+        let here = run_dir(&opts.out, m, r);
+        if let RunState::Unfinished(_) = state {
+            clear_unfinished(&here)?;
+        }
+        let mut found = None;
+        for (dir, source) in &sources {
+            if let Some(src) = reusable_run(m, r, dir, source)? {
+                found = Some((*dir, src));
+                break;
             }
         }
+        if let Some((dir, src)) = found {
+            copy_run(&src, &here)?;
+            reused.push((r.name_in(m), dir.clone()));
+            continue;
+        }
+        if let RunState::Unfinished(why) = state {
+            if opts.progress {
+                eprintln!("redoing {} ({why})", r.name_in(m));
+            }
+            redone += 1;
+        }
+        pending.push(r);
     }
     let start = Instant::now();
     let runs = execute(opts, &pending)?;
@@ -257,11 +284,57 @@ pub fn experiment(opts: &ExperimentOptions) -> Result<ExperimentOutcome, Experim
     Ok(ExperimentOutcome {
         ran: pending.len(),
         redone,
+        reused,
         skipped,
         missing,
         wall_seconds,
         report,
     })
+}
+
+/// The folder of a finished run of experiment `source` (in `dir`) that is the same run as
+/// `r` of `m`: the same full config (seed, sides and team size included), game count,
+/// blocks and checkpoint evaluation, so that playing `r` would write the same files. Runs
+/// are deterministic on one build; a folder made by another build may hold other results
+/// for the same run (`aspl-soccer fingerprint` tells whether two builds play alike).
+pub fn reusable_run(
+    m: &Manifest,
+    r: RunSpec,
+    dir: &Path,
+    source: &Manifest,
+) -> Result<Option<PathBuf>, ExperimentError> {
+    if source.games != m.games || source.block != m.block || source.eval != m.eval {
+        return Ok(None);
+    }
+    let want = m.run_config(r);
+    for s in source.runs() {
+        if s.team_size != r.team_size || source.run_config(s) != want {
+            continue;
+        }
+        if let RunState::Finished(_) = run_state(dir, source, s)? {
+            return Ok(Some(run_dir(dir, source, s)));
+        }
+    }
+    Ok(None)
+}
+
+/// Copies a finished run's files from `src` into the run folder `to`, its `summary.json`
+/// last (as the trainer writes it): an interrupted copy leaves an unfinished run, never a
+/// finished one with files missing.
+pub(super) fn copy_run(src: &Path, to: &Path) -> Result<(), ExperimentError> {
+    fs::create_dir_all(to).map_err(io_err("cannot create", to))?;
+    let order = RUN_FILES
+        .iter()
+        .filter(|f| **f != "summary.json")
+        .chain(std::iter::once(&"summary.json"));
+    for f in order {
+        let from = src.join(f);
+        if from.exists() {
+            let bytes = fs::read(&from).map_err(io_err("cannot read", &from))?;
+            write_atomic(&to.join(f), &bytes)?;
+        }
+    }
+    Ok(())
 }
 
 /// Plays `pending` on `opts.jobs` worker threads, in order (each worker takes the next run

@@ -9,12 +9,12 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use super::execute::copy_run;
 use super::report::{self, Report};
 use super::{
     ExperimentError, Manifest, RunState, Timing, claim_experiment_dir, clear_unfinished, file_err,
     io_err, run_dir, run_state,
 };
-use crate::files::{RUN_FILES, write_atomic};
 
 /// What `merge` did.
 #[derive(Clone, Debug)]
@@ -93,19 +93,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeOutcome, ExperimentE
         if let RunState::Unfinished(_) = out_state {
             clear_unfinished(&here)?;
         }
-        fs::create_dir_all(&here).map_err(io_err("cannot create", &here))?;
-        // summary.json is RUN_FILES[1]: copy it after the others, so that an interrupted
-        // merge leaves an unfinished run, never a finished one with files missing.
-        let order = RUN_FILES
-            .iter()
-            .filter(|f| **f != "summary.json")
-            .chain(std::iter::once(&"summary.json"));
-        for f in order {
-            let from = src.join(f);
-            if from.exists() {
-                write_atomic(&here.join(f), &read(&from)?)?;
-            }
-        }
+        copy_run(src, &here)?;
         copied += 1;
     }
     let mut timing = Timing::load(out)?;

@@ -143,6 +143,11 @@ pub struct Thresholds {
     pub possession_ar_b: f32,
     /// "Close to the goal" (shoot): AR_G at or above this (default 1.5: within 1.33 m).
     pub shoot_ar_g: f32,
+    /// "Close to the goal" also needs the robot within this fraction of the pitch length of
+    /// the opponent goal centre (0.35 is Table 2's shooting zone, `metrics.shot_zone`); 0
+    /// sets no such limit (the paper's AR_G threshold alone, the default). On the small
+    /// pitch AR_G ≥ 1.5 holds within 1.33 m, nearly all of its 1.5 m length.
+    pub shoot_zone: f32,
     /// "Opponents press": RP_Q at or above this (default 3.5: one opponent within 0.29 m).
     pub press_rp_q: f32,
     /// "An opponent is very close" (avoid): RP_Q at or above this (default 6.5: 0.15 m).
@@ -159,6 +164,7 @@ impl Default for Thresholds {
         Thresholds {
             possession_ar_b: 20.0,
             shoot_ar_g: 1.5,
+            shoot_zone: 0.0,
             press_rp_q: 3.5,
             avoid_rp_q: 6.5,
             defensive_zone: 0.33,
@@ -315,6 +321,8 @@ pub struct RuleContext {
     pub keeper: bool,
     /// Whether the robot is its team's one support runner (see [`Condition::BestSupport`]).
     pub best_support: bool,
+    /// The robot's distance to the opponent goal centre, in pitch lengths.
+    pub goal_distance_lengths: f32,
 }
 
 /// Builds the [`RuleContext`] of a robot. Teammates' AR_B, AR_G and press are computed from
@@ -367,6 +375,7 @@ pub fn rule_context(
         },
         keeper: view.keeper,
         best_support,
+        goal_distance_lengths: view.me.distance(view.goal) / pitch.length_m,
     }
 }
 
@@ -377,7 +386,10 @@ impl Condition {
         match self {
             Condition::HasBall => p.ar_b >= th.possession_ar_b,
             Condition::NoBall => p.ar_b < th.possession_ar_b,
-            Condition::NearGoal => p.ar_g >= th.shoot_ar_g,
+            Condition::NearGoal => {
+                p.ar_g >= th.shoot_ar_g
+                    && (th.shoot_zone <= 0.0 || c.goal_distance_lengths <= th.shoot_zone)
+            }
             Condition::Pressed => c.press >= th.press_rp_q,
             Condition::NotPressed => c.press < th.press_rp_q,
             Condition::BallInDefensiveZone => c.ball_attack_x < -1.0 + 2.0 * th.defensive_zone,
@@ -452,6 +464,40 @@ mod tests {
             level_at(v(0.6, 0.0), v(0.65, 0.0), &[], &[]),
             Level::KickToGoal
         );
+    }
+
+    #[test]
+    fn the_shooting_zone_limits_near_goal_on_the_small_pitch() {
+        // On the 1.5 m pitch a robot with the ball 1.2 m from the opponent goal centre is
+        // "near goal" by AR_G >= 1.5 alone (1.33 m); with shoot_zone 0.35 (0.525 m) it is
+        // not, and it dribbles; 0.4 m from the goal it shoots either way.
+        let pitch = Pitch::from_size(PitchSize::Small, 3);
+        let goal = pitch.opponent_goal(Team::Blue);
+        let level = |me: Vec2, zone: f32| {
+            let view = LocalView {
+                team: Some(Team::Blue),
+                number: 1,
+                me,
+                ball: me + v(0.05, 0.0),
+                goal,
+                own_goal: pitch.own_goal(Team::Blue),
+                ..LocalView::default()
+            };
+            let w = PotentialWeights::default();
+            let p = potentials(&view, &w);
+            let mut rule = RuleConfig::default();
+            rule.thresholds.shoot_zone = zone;
+            select_level(
+                &rule_context(&view, &p, &pitch, &w, PressMeasure::Nearest),
+                &rule,
+            )
+        };
+        let far = goal - v(1.2, 0.0);
+        let near = goal - v(0.4, 0.0);
+        assert_eq!(level(far, 0.0), Level::KickToGoal);
+        assert_eq!(level(far, 0.35), Level::Dribble);
+        assert_eq!(level(near, 0.0), Level::KickToGoal);
+        assert_eq!(level(near, 0.35), Level::KickToGoal);
     }
 
     #[test]

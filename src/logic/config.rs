@@ -500,6 +500,14 @@ impl SimConfig {
             false,
             false,
         )?;
+        check(
+            "rule.thresholds.shoot_zone",
+            th.shoot_zone,
+            0.0,
+            1.0,
+            false,
+            false,
+        )?;
         non_negative("rule.thresholds.pass_margin", th.pass_margin)?;
         if self.rule.keeper_from < 2 {
             return Err(out_of_range(

@@ -55,6 +55,13 @@ pub(super) fn weights_section(ui: &mut egui::Ui, front: &mut Front) {
     );
     slider(
         ui,
+        &mut t.shoot_zone,
+        0.0..=1.0,
+        "shoot within (pitch lengths; 0 off)",
+        t0.shoot_zone,
+    );
+    slider(
+        ui,
         &mut t.press_rp_q,
         0.1..=20.0,
         "pressed RP_Q ≥",

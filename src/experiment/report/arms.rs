@@ -2,7 +2,8 @@
 //! `arms.csv` and `report.md`'s "Arms" section.
 //!
 //! Per team size and arm, for the match-up's ASPL algorithm (the first algorithm when the
-//! match-up has no ASPL): its learning gain against the reference opponent, its frozen goal
+//! match-up has no ASPL): its learning gain against the reference opponent (at the end and
+//! late, over the last checkpoints: [`super::gain`]), its frozen goal
 //! difference per game at the end of training against every reference opponent, the other
 //! algorithm's (pure Q's) against the reference opponent, and its training goals over the
 //! first and the last games ([`super::training_window`]). An arm is compared with the base
@@ -12,7 +13,7 @@
 //! changed the result.
 
 use super::curves::window_goals;
-use super::gain::run_gain;
+use super::gain::{run_gain, run_late_gain};
 use super::{
     Manifest, MeanCi, Report, RunData, arm_name, ci_cells, csv_bytes, eval_algorithms, mean_ci,
     reference_opponent, runs_of, training_window,
@@ -70,6 +71,8 @@ pub struct ArmRow {
     pub seeds: usize,
     /// The focus algorithm's learning gain against the reference opponent.
     pub gain: Option<MeanCi>,
+    /// Its late gain against the reference opponent (none with too few checkpoints).
+    pub late_gain: Option<MeanCi>,
     /// The focus algorithm's frozen goal difference per game at the end of training, per
     /// reference opponent (the manifest's order).
     pub finals: Vec<(TeamKind, Option<MeanCi>)>,
@@ -120,6 +123,8 @@ pub fn arms(m: &Manifest, runs: &[RunData]) -> Vec<ArmRow> {
             let with_eval = |alg: usize| reference.filter(|_| evaluated.contains(&alg));
             let gain = with_eval(f)
                 .and_then(|opp| of(rs.iter().map(|r| run_gain(m, r, f, opp)).collect()));
+            let late_gain = with_eval(f)
+                .and_then(|opp| of(rs.iter().map(|r| run_late_gain(m, r, f, opp)).collect()));
             let finals = if evaluated.contains(&f) {
                 m.eval
                     .opponents
@@ -148,6 +153,7 @@ pub fn arms(m: &Manifest, runs: &[RunData]) -> Vec<ArmRow> {
                 team_size: n,
                 seeds: rs.len(),
                 gain,
+                late_gain,
                 finals,
                 other_final,
                 train_first: mean_ci(&windows.iter().map(|w| w.0).collect::<Vec<_>>()),
@@ -162,7 +168,7 @@ pub fn arms(m: &Manifest, runs: &[RunData]) -> Vec<ArmRow> {
 
 /// `arms.csv`: per team size and arm (`arm`, `team_size`, `seeds`, `train_window_games`),
 /// then mean, ci_low and ci_high of, for the focus algorithm F (`aspl`), the other O (`q`)
-/// and the reference opponent R (`scripted`): `F_gain_vs_R`, `F_final_vs_OPP` per
+/// and the reference opponent R (`scripted`): `F_gain_vs_R`, `F_late_gain_vs_R`, `F_final_vs_OPP` per
 /// reference opponent, `O_final_vs_R`, `F_train_first_goals`, `F_train_last_goals`,
 /// `F_final_vs_R_minus_base`, and the `verdict` (`better`, `worse`,
 /// `no_clear_difference`; empty for the base). Without checkpoint evaluation only the
@@ -185,6 +191,7 @@ pub fn arms_csv(r: &Report) -> Vec<u8> {
     let with_o = reference.filter(|_| evaluated.contains(&(1 - f)));
     if let Some(rk) = with_f {
         triple(&mut header, format!("{fk}_gain_vs_{rk}"));
+        triple(&mut header, format!("{fk}_late_gain_vs_{rk}"));
         for opp in &m.eval.opponents {
             triple(&mut header, format!("{fk}_final_vs_{opp}"));
         }
@@ -211,6 +218,7 @@ pub fn arms_csv(r: &Report) -> Vec<u8> {
             ];
             if with_f.is_some() {
                 row.extend(ci_cells(a.gain.as_ref()));
+                row.extend(ci_cells(a.late_gain.as_ref()));
                 for opp in &m.eval.opponents {
                     let x = a.finals.iter().find(|(k, _)| k == opp);
                     row.extend(ci_cells(x.and_then(|(_, x)| x.as_ref())));

@@ -347,14 +347,16 @@ fn arms_section(s: &mut String, r: &Report) {
         Some(opp) => {
             let _ = writeln!(
                 s,
-                "Per arm: {fname}'s learning gain vs {ref_}, its frozen goal difference per game \
+                "Per arm: {fname}'s learning gain vs {ref_} (at the end, and late: over the last \
+                 {late} checkpoints), its frozen goal difference per game \
                  after training vs each reference opponent, {oname}'s vs {ref_}, {fname}'s \
                  training goals over the first and the last {k} games, and the paired \
                  difference arm − base of {fname}'s final frozen goal difference vs {ref_} \
                  (the runs of one seed index play the same seed on the same sides in every \
                  arm): *better* or *worse* when its 95 % interval excludes zero. All of it is \
                  in `arms.csv`.\n",
-                ref_ = opponent_name(opp)
+                ref_ = opponent_name(opp),
+                late = super::gain::LATE_CHECKPOINTS
             );
         }
         None => {
@@ -370,6 +372,7 @@ fn arms_section(s: &mut String, r: &Report) {
         let mut head = vec!["arm".to_string()];
         if let Some(opp) = reference {
             head.push(format!("{fname} gain vs {}", opponent_name(opp)));
+            head.push("late gain".into());
             for &o in &m.eval.opponents {
                 head.push(format!("{fname} final vs {}", opponent_name(o)));
             }
@@ -393,6 +396,7 @@ fn arms_section(s: &mut String, r: &Report) {
             let mut row = vec![format!("`{}`", arm_name(m, a.arm))];
             if reference.is_some() {
                 row.push(pm_or_dash(a.gain.as_ref(), 2));
+                row.push(pm_or_dash(a.late_gain.as_ref(), 2));
                 for o in &m.eval.opponents {
                     let x = a.finals.iter().find(|(k, _)| k == o);
                     row.push(pm_or_dash(x.and_then(|(_, x)| x.as_ref()), 2));

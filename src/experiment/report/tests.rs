@@ -289,8 +289,26 @@ fn the_late_gain_averages_the_last_three_checkpoints() {
     );
     // Q's d is flat: no late gain either.
     assert!(g(0, 1).late.as_ref().unwrap().mean.abs() < 1e-9);
+    // The arms carry ASPL's late gain too (vs scripted), in arms.csv and the Arms table.
+    let arm = |arm: usize| {
+        r.arms
+            .iter()
+            .find(|a| (a.arm, a.team_size) == (arm, 5))
+            .unwrap()
+    };
+    assert_eq!(arm(0).late_gain, g(0, 0).late);
+    assert_eq!(arm(1).late_gain, g(1, 0).late);
+    let csv = String::from_utf8(arms_csv(&r)).unwrap();
+    assert!(csv.lines().next().unwrap().contains(
+        ",aspl_late_gain_vs_scripted_mean,aspl_late_gain_vs_scripted_ci_low,\
+         aspl_late_gain_vs_scripted_ci_high,"
+    ));
     let md = markdown::markdown(&r, &runs(&m), &Timing::default());
     assert!(md.contains("| late gain |"), "{md}");
+    assert!(
+        md.contains("| arm | Q + ASPL gain vs scripted | late gain |"),
+        "{md}"
+    );
 }
 
 #[test]
@@ -411,6 +429,8 @@ fn arms_are_compared_on_paired_seeds() {
         header,
         "arm,team_size,seeds,train_window_games,\
          aspl_gain_vs_scripted_mean,aspl_gain_vs_scripted_ci_low,aspl_gain_vs_scripted_ci_high,\
+         aspl_late_gain_vs_scripted_mean,aspl_late_gain_vs_scripted_ci_low,\
+         aspl_late_gain_vs_scripted_ci_high,\
          aspl_final_vs_scripted_mean,aspl_final_vs_scripted_ci_low,aspl_final_vs_scripted_ci_high,\
          aspl_final_vs_aspl_mean,aspl_final_vs_aspl_ci_low,aspl_final_vs_aspl_ci_high,\
          q_final_vs_scripted_mean,q_final_vs_scripted_ci_low,q_final_vs_scripted_ci_high,\
