@@ -631,12 +631,8 @@ fn an_arm_takes_the_base_runs_of_an_earlier_experiment() {
     };
     let opts = |m: Manifest, out: PathBuf, reuse: Vec<PathBuf>| ExperimentOptions {
         manifest: m,
-        out,
-        jobs: 2,
-        shard: None,
-        progress: false,
-        record: Default::default(),
         reuse,
+        ..options(&out, 2, None)
     };
     let a = dir.path().join("a");
     // A has only size 1: B's size-5 base runs are played, its size-1 ones taken.
@@ -676,11 +672,13 @@ fn an_arm_takes_the_base_runs_of_an_earlier_experiment() {
     // A run is taken only where it is the same run: another evaluation seed, other games,
     // another config or a run that is not finished is played instead.
     let a_m = Manifest::load(&a).unwrap();
-    let r = full
-        .runs()
-        .into_iter()
-        .find(|r| r.arm == 0 && r.team_size == 1)
-        .unwrap();
+    let size_1_of_arm = |arm: usize| {
+        full.runs()
+            .into_iter()
+            .find(|r| r.arm == arm && r.team_size == 1)
+            .unwrap()
+    };
+    let r = size_1_of_arm(0);
     assert!(reusable_run(&full, r, &a, &a_m).unwrap().is_some());
     let mut other_eval = full.clone();
     other_eval.eval.seed += 1;
@@ -688,23 +686,34 @@ fn an_arm_takes_the_base_runs_of_an_earlier_experiment() {
     let mut other_games = full.clone();
     other_games.games += 1;
     assert!(reusable_run(&other_games, r, &a, &a_m).unwrap().is_none());
-    let variant = full
-        .runs()
-        .into_iter()
-        .find(|r| r.arm == 1 && r.team_size == 1)
-        .unwrap();
-    assert!(reusable_run(&full, variant, &a, &a_m).unwrap().is_none());
+    assert!(
+        reusable_run(&full, size_1_of_arm(1), &a, &a_m)
+            .unwrap()
+            .is_none()
+    );
     fs::remove_file(a.join("runs/size-01-seed-0/summary.json")).unwrap();
     assert!(reusable_run(&full, r, &a, &a_m).unwrap().is_none());
     // A folder that is not an experiment is named, and nothing is written.
     let d = dir.path().join("d");
-    let e = experiment(&opts(full, d.clone(), vec![dir.path().join("nowhere")]))
-        .unwrap_err()
-        .to_string();
+    let e = experiment(&opts(
+        full.clone(),
+        d.clone(),
+        vec![dir.path().join("nowhere")],
+    ))
+    .unwrap_err()
+    .to_string();
     assert!(
         e.contains("nowhere") && e.contains("experiment.json"),
         "{e}"
     );
+    assert!(!d.exists());
+    // Nor with --record: a taken run would have none of this experiment's replays.
+    let o = ExperimentOptions {
+        record: aspl_soccer::run::RecordPlan::All,
+        ..opts(full, d.clone(), vec![a.clone()])
+    };
+    let e = experiment(&o).unwrap_err().to_string();
+    assert!(e.contains("--reuse and --record"), "{e}");
     assert!(!d.exists());
 }
 

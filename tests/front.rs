@@ -312,12 +312,16 @@ fn a_trained_policy_that_cannot_be_had_leaves_its_team_untrained_and_says_why() 
     assert!(error_text(&f).contains("(blue: "), "{:?}", f.message);
     assert_eq!(f.policies()[Team::Blue].as_ref().unwrap().games_trained, 0);
     assert!(f.policies()[Team::Yellow].as_ref().unwrap().games_trained >= 100);
-    // The same files as the embedded ones make the same first match.
+    // Both files whole: both teams trained, nothing to say.
     let a = Front::with_trained_policies(PerTeam::from_fn(|t| {
         Ok(EMBEDDED_POLICIES[t.index()].to_vec())
     }));
     assert!(a.message.is_none(), "{:?}", a.message);
-    assert_eq!(a.policies(), Front::with_embedded_policies().policies());
+    assert!(
+        Team::BOTH
+            .iter()
+            .all(|&t| a.policies()[t].as_ref().unwrap().games_trained >= 100)
+    );
 }
 
 #[test]

@@ -218,6 +218,14 @@ pub fn experiment(opts: &ExperimentOptions) -> Result<ExperimentOutcome, Experim
     if opts.jobs == 0 {
         return Err(ExperimentError::Invalid("--jobs must be at least 1".into()));
     }
+    // A run taken from another experiment brings its files, not this one's replays.
+    if !opts.reuse.is_empty() && opts.record != crate::run::RecordPlan::Nothing {
+        return Err(ExperimentError::Invalid(
+            "--reuse and --record together: a run taken from another experiment has none of \
+             this one's replays; record in an experiment of its own"
+                .into(),
+        ));
+    }
     let sources = opts
         .reuse
         .iter()
