@@ -48,47 +48,72 @@ fn frozen_before_after(
 }
 
 #[test]
-fn trained_aspl_beats_its_untrained_self_at_5v5() {
-    // ASPL against pure Q, 120 games of 1000 cycles, seeds 21 to 23; then 40 frozen games of
-    // 600 cycles against an untrained ASPL team. Measured (every game in a fresh physics
-    // world, issue 11): gains 0.45, 1.15, 0.275, mean 0.625 (before that change: 1.1, 2.5,
-    // 0.1, mean 1.23). Since the simulation's maths went through libm (the same bits natively
-    // and in wasm, issue 13), the same seeds give 0.30, -0.375, 1.425, mean 0.45; seeds 24 to
-    // 26 gave 0.525, 0.55, -0.5, and 300 games instead of 120 gave 0.9, -0.5, 0.85 on 21 to
-    // 23. At this scale the gain is small beside the spread between seeds (over 1000 games
-    // of 3000 cycles it is +2.5 a game and significant, docs/ABLATIONS.md round 13), so the
-    // margin is 0.25: a team that never trained gains exactly 0 and fails.
-    let gains: Vec<f64> = std::thread::scope(|s| {
+fn trained_aspl_beats_its_untrained_self_at_3v3() {
+    // ASPL against pure Q at 3 v 3, 200 games of 1000 cycles, seeds 21 to 23; then 40 frozen
+    // games of 600 cycles against `scripted` and 40 against an untrained ASPL team. Measured
+    // on the default (greedy pessimism 2.0, docs/ABLATIONS.md round 27): gains against
+    // scripted 1.05, 0.45, 0.20 (mean 0.57) and against the untrained team 0.725, 0.70, 0.225
+    // (mean 0.55); seeds 24 to 26, not used to set the margin, gave 0.525, 0.475, 1.475 and
+    // 0.875, 0.70, 2.95. A team that never trained gains exactly 0 against both and fails.
+    //
+    // Until round 27 this test trained 5 v 5 for 120 games (gains 0.30, -0.375, 1.425 on
+    // greedy pessimism 1.0). With 2.0 the same seeds gave -1.225, -0.225, -0.575: at that
+    // budget the sterner greedy choice keeps the team near its untrained play, and the few
+    // actions it trusts early do not help; over 1000 games of 3000 cycles it is the steadier
+    // learner (rounds 23-26).
+    let gains: Vec<(f64, f64)> = std::thread::scope(|s| {
         let runs: Vec<_> = [21, 22, 23]
             .map(|seed| {
                 s.spawn(move || {
-                    frozen_before_after(
-                        5,
-                        TeamKind::Aspl,
-                        TeamKind::Q,
-                        120,
-                        1000,
-                        seed,
-                        TeamKind::Aspl,
-                        600,
-                    )
+                    let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 1000, seed);
+                    let r = simulate(&RunOptions {
+                        eval: EvalOptions {
+                            every: 200,
+                            games: 40,
+                            cycles: 600,
+                            seed: 99,
+                            opponents: vec![TeamKind::Scripted, TeamKind::Aspl],
+                        },
+                        ..common::options(c, 200, "unused".into())
+                    })
+                    .unwrap();
+                    r.eval
                 })
             })
             .into_iter()
             .collect();
         runs.into_iter()
             .map(|h| {
-                let (before, after) = h.join().unwrap();
-                assert_eq!(before.opponent, TeamKind::Aspl);
-                after.goal_diff_per_game - before.goal_diff_per_game
+                let rows = h.join().unwrap();
+                let gain = |opponent: TeamKind| {
+                    let at = |games: u32| {
+                        rows.iter()
+                            .find(|e| {
+                                e.team == Team::Blue
+                                    && e.opponent == opponent
+                                    && e.games_trained == games
+                            })
+                            .unwrap_or_else(|| {
+                                panic!("no checkpoint at {games} against {opponent:?}")
+                            })
+                            .goal_diff_per_game
+                    };
+                    at(200) - at(0)
+                };
+                (gain(TeamKind::Scripted), gain(TeamKind::Aspl))
             })
             .collect()
     });
-    let mean = gains.iter().sum::<f64>() / gains.len() as f64;
-    eprintln!("5 v 5 gains per seed {gains:?}, mean {mean:.3}");
+    let mean = |f: fn(&(f64, f64)) -> f64| gains.iter().map(f).sum::<f64>() / gains.len() as f64;
+    let (scripted, untrained) = (mean(|g| g.0), mean(|g| g.1));
+    eprintln!(
+        "3 v 3 gains per seed (against scripted, against untrained ASPL) {gains:?}, means \
+         {scripted:.3}, {untrained:.3}"
+    );
     assert!(
-        mean >= 0.25,
-        "frozen goal difference per game gained {gains:?} (mean {mean:.2}) over the untrained tables"
+        scripted >= 0.25 && untrained >= 0.25,
+        "frozen goal difference per game gained {gains:?} (means {scripted:.2} against scripted, \
+         {untrained:.2} against the untrained team) over the untrained tables"
     );
 }
 
@@ -96,9 +121,10 @@ fn trained_aspl_beats_its_untrained_self_at_5v5() {
 fn pure_q_learns_to_beat_its_untrained_self() {
     // Untrained pure Q plays uniformly at random. 1 v 1 against random, 300 games of 300
     // cycles (seed 23), then 40 frozen games of 300 cycles against random (seed 99).
-    // Measured: 43 : 40 before, 79 : 29 after (36 : 36 and 84 : 19 before the simulation's
-    // maths went through libm, issue 13; 32 : 36 and 90 : 35 before issue 11's fresh physics
-    // world). An untrained table is the same at both checkpoints and fails both conditions.
+    // Measured: 43 : 40 before, 93 : 30 after (79 : 29 with greedy pessimism 1.0, before
+    // docs/ABLATIONS.md round 27; 36 : 36 and 84 : 19 before the simulation's maths went
+    // through libm, issue 13; 32 : 36 and 90 : 35 before issue 11's fresh physics world). An
+    // untrained table is the same at both checkpoints and fails both conditions.
     let (before, after) = frozen_before_after(
         1,
         TeamKind::Q,

@@ -107,7 +107,7 @@ impl Default for LearnConfig {
             beta_start: 0.0,
             beta_end: 60.0,
             phase_games: 20,
-            greedy_pessimism: 1.0,
+            greedy_pessimism: 2.0,
             neutral_prior: 0.1,
             fresh_v: false,
             hold_cycles: 30,
