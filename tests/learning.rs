@@ -11,7 +11,8 @@ use aspl_soccer::logic::pitch::Team;
 use aspl_soccer::run::{EvalOptions, EvalRow, RunOptions, simulate};
 
 /// Trains `blue` against `yellow` for `games` games of `cycles` cycles (seed `seed`) and
-/// returns blue's checkpoint rows against `opponent`: before training and after it.
+/// returns, for each of `opponents` in order, blue's checkpoint rows against it: before
+/// training and after it.
 fn frozen_before_after(
     size: usize,
     blue: TeamKind,
@@ -19,9 +20,9 @@ fn frozen_before_after(
     games: u32,
     cycles: u32,
     seed: u64,
-    opponent: TeamKind,
+    opponents: &[TeamKind],
     eval_cycles: u32,
-) -> (EvalRow, EvalRow) {
+) -> Vec<(EvalRow, EvalRow)> {
     let c = common::config(size, blue, yellow, cycles, seed);
     let r = simulate(&RunOptions {
         eval: EvalOptions {
@@ -29,22 +30,29 @@ fn frozen_before_after(
             games: 40,
             cycles: eval_cycles,
             seed: 99,
-            opponents: vec![opponent],
+            opponents: opponents.to_vec(),
         },
         ..common::options(c, games, "unused".into())
     })
     .unwrap();
-    let blue_rows: Vec<EvalRow> = r
-        .eval
-        .into_iter()
-        .filter(|e| e.team == Team::Blue)
-        .collect();
-    assert_eq!(blue_rows.len(), 2, "checkpoints at game 0 and game {games}");
-    assert_eq!(
-        (blue_rows[0].games_trained, blue_rows[1].games_trained),
-        (0, games)
-    );
-    (blue_rows[0].clone(), blue_rows[1].clone())
+    opponents
+        .iter()
+        .map(|&opponent| {
+            let rows: Vec<EvalRow> = r
+                .eval
+                .iter()
+                .filter(|e| e.team == Team::Blue && e.opponent == opponent)
+                .cloned()
+                .collect();
+            assert_eq!(
+                rows.len(),
+                2,
+                "checkpoints at game 0 and game {games} against {opponent:?}"
+            );
+            assert_eq!((rows[0].games_trained, rows[1].games_trained), (0, games));
+            (rows[0].clone(), rows[1].clone())
+        })
+        .collect()
 }
 
 #[test]
@@ -65,42 +73,27 @@ fn trained_aspl_beats_its_untrained_self_at_3v3() {
         let runs: Vec<_> = [21, 22, 23]
             .map(|seed| {
                 s.spawn(move || {
-                    let c = common::config(3, TeamKind::Aspl, TeamKind::Q, 1000, seed);
-                    let r = simulate(&RunOptions {
-                        eval: EvalOptions {
-                            every: 200,
-                            games: 40,
-                            cycles: 600,
-                            seed: 99,
-                            opponents: vec![TeamKind::Scripted, TeamKind::Aspl],
-                        },
-                        ..common::options(c, 200, "unused".into())
-                    })
-                    .unwrap();
-                    r.eval
+                    frozen_before_after(
+                        3,
+                        TeamKind::Aspl,
+                        TeamKind::Q,
+                        200,
+                        1000,
+                        seed,
+                        &[TeamKind::Scripted, TeamKind::Aspl],
+                        600,
+                    )
                 })
             })
             .into_iter()
             .collect();
         runs.into_iter()
             .map(|h| {
-                let rows = h.join().unwrap();
-                let gain = |opponent: TeamKind| {
-                    let at = |games: u32| {
-                        rows.iter()
-                            .find(|e| {
-                                e.team == Team::Blue
-                                    && e.opponent == opponent
-                                    && e.games_trained == games
-                            })
-                            .unwrap_or_else(|| {
-                                panic!("no checkpoint at {games} against {opponent:?}")
-                            })
-                            .goal_diff_per_game
-                    };
-                    at(200) - at(0)
+                let gain = |(before, after): &(EvalRow, EvalRow)| {
+                    after.goal_diff_per_game - before.goal_diff_per_game
                 };
-                (gain(TeamKind::Scripted), gain(TeamKind::Aspl))
+                let rows = h.join().unwrap();
+                (gain(&rows[0]), gain(&rows[1]))
             })
             .collect()
     });
@@ -132,9 +125,10 @@ fn pure_q_learns_to_beat_its_untrained_self() {
         300,
         300,
         23,
-        TeamKind::Random,
+        &[TeamKind::Random],
         300,
-    );
+    )
+    .remove(0);
     eprintln!(
         "pure Q 1 v 1: {}:{} untrained, {}:{} trained",
         before.goals_for, before.goals_against, after.goals_for, after.goals_against
