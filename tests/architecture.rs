@@ -132,3 +132,98 @@ fn only_sim_touches_the_simulation() {
         "outside src/sim/, go through sim::Session: {wrong:#?}"
     );
 }
+
+/// The crates `Cargo.toml` leaves unoptimised in the dev profile (`{ opt-level = 0 }` under
+/// `[profile.dev.package]`).
+fn unoptimised_in_dev(manifest: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    let mut inside = false;
+    for line in manifest.lines() {
+        let line = line.trim();
+        if line.starts_with('[') {
+            inside = line == "[profile.dev.package]";
+        } else if inside && let Some(name) = line.strip_suffix(" = { opt-level = 0 }") {
+            names.push(name.to_string());
+        }
+    }
+    names
+}
+
+/// The packages `cargo tree` lists (their names), from the project's manifest.
+fn packages(args: &[&str]) -> Vec<String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| env!("CARGO").to_string());
+    let out = std::process::Command::new(cargo)
+        .args([
+            "tree",
+            "--locked",
+            "--offline",
+            "--prefix",
+            "none",
+            "--format",
+            "{p}",
+        ])
+        .args(["--package", "aspl-soccer", "--edges", "normal,build,dev"])
+        .args(args)
+        .arg("--manifest-path")
+        .arg(root.join("Cargo.toml"))
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "cargo tree failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut names: Vec<String> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+#[test]
+fn the_scanner_finds_the_unoptimised_crates() {
+    let manifest = "[profile.dev]\nopt-level = 1\n\n[profile.dev.package]\n\
+                    \"*\" = { opt-level = 3 }\nnaga = { opt-level = 0 }\nsyn = { opt-level = 1 }\n\
+                    [profile.web]\nwgpu = { opt-level = 0 }\n";
+    assert_eq!(unoptimised_in_dev(manifest), ["naga"]);
+}
+
+/// The dev profile leaves rendering unoptimised to build the tests quicker: that must never
+/// reach a crate the simulation runs, or every test's games would slow down.
+#[test]
+fn no_crate_the_headless_build_runs_is_left_unoptimised() {
+    let manifest =
+        fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).unwrap();
+    let unoptimised = unoptimised_in_dev(&manifest);
+    assert!(
+        unoptimised.len() > 10,
+        "the scanner found only {unoptimised:?}"
+    );
+    // What the headless library and its tests build on this machine (cargo tree's edges are
+    // the activated ones; `cargo metadata` also lists weak optional dependencies), and what
+    // the app's build does.
+    let headless = packages(&["--no-default-features"]);
+    let all = packages(&[]);
+    assert!(headless.iter().any(|n| n == "bevy_ecs") && headless.iter().any(|n| n == "rapier2d"));
+    assert!(
+        !headless.iter().any(|n| n == "wgpu"),
+        "the headless tree has wgpu"
+    );
+    let in_headless: Vec<_> = unoptimised
+        .iter()
+        .filter(|n| headless.contains(n))
+        .collect();
+    assert!(
+        in_headless.is_empty(),
+        "left unoptimised in the dev profile, but the headless build runs them: {in_headless:?}"
+    );
+    let unknown: Vec<_> = unoptimised.iter().filter(|n| !all.contains(n)).collect();
+    assert!(
+        unknown.is_empty(),
+        "left unoptimised in the dev profile, but no dependency has that name: {unknown:?}"
+    );
+}

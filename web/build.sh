@@ -7,7 +7,8 @@
 #
 #   web/build.sh          build (the cargo profile `web`: small, fat LTO)
 #   web/build.sh --ci     build with the profile `web-ci` instead: no LTO, many codegen
-#                         units, a few times faster to build and a larger module (for tests)
+#                         units, rendering and egui unoptimised (Cargo.toml): a few times
+#                         faster to build, a larger and slower-drawing module (for tests)
 #   web/build.sh --opt    also shrink the module with wasm-opt -Os (npm's binaryen; minutes
 #                         here, so its output is cached by the input's hash)
 #   web/build.sh --clippy lint the project's code as it compiles (clippy-driver as the
