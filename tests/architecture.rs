@@ -149,26 +149,28 @@ fn unoptimised_in_dev(manifest: &str) -> Vec<String> {
     names
 }
 
-/// The packages `cargo tree` lists (their names), from the project's manifest.
+/// The packages `cargo tree` lists (their names), from the project's manifest: offline first
+/// (everything the tests' build needed is in cargo's cache by now), then, on a fresh machine
+/// whose cache lacks a package only the tree reads, online.
 fn packages(args: &[&str]) -> Vec<String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| env!("CARGO").to_string());
-    let out = std::process::Command::new(cargo)
-        .args([
-            "tree",
-            "--locked",
-            "--offline",
-            "--prefix",
-            "none",
-            "--format",
-            "{p}",
-        ])
-        .args(["--package", "aspl-soccer", "--edges", "normal,build,dev"])
-        .args(args)
-        .arg("--manifest-path")
-        .arg(root.join("Cargo.toml"))
-        .output()
-        .expect("cargo tree runs");
+    let tree = |offline: bool| {
+        let mut cmd = std::process::Command::new(&cargo);
+        cmd.args(["tree", "--locked", "--prefix", "none", "--format", "{p}"])
+            .args(["--package", "aspl-soccer", "--edges", "normal,build,dev"])
+            .args(args)
+            .arg("--manifest-path")
+            .arg(root.join("Cargo.toml"));
+        if offline {
+            cmd.arg("--offline");
+        }
+        cmd.output().expect("cargo tree runs")
+    };
+    let mut out = tree(true);
+    if !out.status.success() {
+        out = tree(false);
+    }
     assert!(
         out.status.success(),
         "cargo tree failed: {}",
