@@ -142,8 +142,14 @@ fn unoptimised_in_dev(manifest: &str) -> Vec<String> {
         let line = line.trim();
         if line.starts_with('[') {
             inside = line == "[profile.dev.package]";
-        } else if inside && let Some(name) = line.strip_suffix(" = { opt-level = 0 }") {
-            names.push(name.to_string());
+        } else if inside
+            && let Some((name, value)) = line.split_once(" = ")
+            && value
+                .trim_matches(|c| c == '{' || c == '}' || c == ' ')
+                .split(',')
+                .any(|kv| kv.split_whitespace().collect::<Vec<_>>() == ["opt-level", "=", "0"])
+        {
+            names.push(name.trim_matches('"').to_string());
         }
     }
     names
@@ -190,8 +196,9 @@ fn packages(args: &[&str]) -> Vec<String> {
 fn the_scanner_finds_the_unoptimised_crates() {
     let manifest = "[profile.dev]\nopt-level = 1\n\n[profile.dev.package]\n\
                     \"*\" = { opt-level = 3 }\nnaga = { opt-level = 0 }\nsyn = { opt-level = 1 }\n\
+                    egui = { debug = false, opt-level = 0 }\nimage = { opt-level = 0.5 }\n\
                     [profile.web]\nwgpu = { opt-level = 0 }\n";
-    assert_eq!(unoptimised_in_dev(manifest), ["naga"]);
+    assert_eq!(unoptimised_in_dev(manifest), ["naga", "egui"]);
 }
 
 /// The dev profile leaves rendering unoptimised to build the tests quicker: that must never
