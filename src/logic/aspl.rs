@@ -205,6 +205,12 @@ pub enum Condition {
     /// the robot is nearest the opponent goal (highest AR_G; ties to the lower shirt
     /// number): the one support run at a time.
     BestSupport,
+    /// The robot has the second highest AR_B among itself and the teammates it sees (ties to
+    /// the lower shirt number): the one that would go for the ball next.
+    SecondNearestToBall,
+    /// A visible opponent is at least as near the ball as the team's nearest robot (by AR_B,
+    /// among those this robot sees): the ball is contested.
+    BallContested,
 }
 
 /// What "opponents press" measures (the conditions `Pressed`, `NotPressed`,
@@ -321,6 +327,11 @@ pub struct RuleContext {
     pub keeper: bool,
     /// Whether the robot is its team's one support runner (see [`Condition::BestSupport`]).
     pub best_support: bool,
+    /// Whether the robot is second nearest the ball (see [`Condition::SecondNearestToBall`]).
+    pub second_to_ball: bool,
+    /// Whether an opponent is as near the ball as the team's nearest robot
+    /// (see [`Condition::BallContested`]).
+    pub ball_contested: bool,
     /// The robot's distance to the opponent goal centre, in pitch lengths.
     pub goal_distance_lengths: f32,
 }
@@ -354,6 +365,23 @@ pub fn rule_context(
         }
     }
     let nearest = chaser.0 == view.number;
+    // The next robot for the ball: the highest AR_B after the chaser's, same tie-break.
+    let mut second: Option<(u8, f32)> = None;
+    for (number, ar) in std::iter::once((view.number, potentials.ar_b)).chain(
+        view.teammates
+            .iter()
+            .map(|&(number, t)| (number, ball_attraction(t, view.ball, w))),
+    ) {
+        if number != chaser.0
+            && second.is_none_or(|(n, best)| ar > best || (ar == best && number < n))
+        {
+            second = Some((number, ar));
+        }
+    }
+    let ball_contested = view
+        .opponents
+        .iter()
+        .any(|&o| ball_attraction(o, view.ball, w) >= chaser.1);
     // The support runner: nearest the opponent goal among the others.
     let goal_attraction =
         |p: bevy::math::Vec2| w.goal * 2.0 / p.distance(view.goal).max(w.min_distance_m);
@@ -375,6 +403,8 @@ pub fn rule_context(
         },
         keeper: view.keeper,
         best_support,
+        second_to_ball: second.is_some_and(|(n, _)| n == view.number),
+        ball_contested,
         goal_distance_lengths: view.me.distance(view.goal) / pitch.length_m,
     }
 }
@@ -402,6 +432,8 @@ impl Condition {
             Condition::IsKeeper => c.keeper,
             Condition::NotKeeper => !c.keeper,
             Condition::BestSupport => c.best_support,
+            Condition::SecondNearestToBall => c.second_to_ball,
+            Condition::BallContested => c.ball_contested,
         }
     }
 }
@@ -511,6 +543,58 @@ mod tests {
         assert_eq!(
             level_at(v(-0.3, 0.0), v(-0.25, 0.0), &[], &[]),
             Level::Dribble
+        );
+    }
+
+    #[test]
+    fn the_second_robot_joins_only_a_contested_ball() {
+        // Robot 1 at (0, 0), a mate nearer the ball at (0.2, 0), another further at (-0.6, 0).
+        // With `SecondNearestToBall, BallContested` before the other no-ball rules, robot 1
+        // goes for the ball when an opponent is as near it as the mate, and not otherwise.
+        let pitch = Pitch::from_size(PitchSize::Middle, 5);
+        let context = |me: Vec2, opponents: &[Vec2]| {
+            let view = LocalView {
+                team: Some(Team::Blue),
+                number: 1,
+                me,
+                ball: v(0.3, 0.0),
+                goal: pitch.opponent_goal(Team::Blue),
+                own_goal: pitch.own_goal(Team::Blue),
+                opponents: opponents.to_vec(),
+                teammates: vec![(2, v(0.2, 0.0)), (3, v(-0.6, 0.0))],
+                ..LocalView::default()
+            };
+            let w = PotentialWeights::default();
+            let p = potentials(&view, &w);
+            rule_context(&view, &p, &pitch, &w, PressMeasure::Nearest)
+        };
+        let mut rule = RuleConfig::default();
+        rule.rules.insert(
+            9,
+            Rule {
+                when: vec![
+                    Condition::NoBall,
+                    Condition::NotKeeper,
+                    Condition::SecondNearestToBall,
+                    Condition::BallContested,
+                ],
+                level: Level::DashToBall,
+            },
+        );
+        let free = context(v(0.0, 0.0), &[v(-0.5, 0.6)]);
+        assert!(free.second_to_ball && !free.ball_contested && !free.nearest_to_ball);
+        assert_ne!(select_level(&free, &rule), Level::DashToBall);
+        let contested = context(v(0.0, 0.0), &[v(0.33, 0.0)]);
+        assert!(contested.second_to_ball && contested.ball_contested);
+        assert_eq!(select_level(&contested, &rule), Level::DashToBall);
+        // The third robot stays out of it, contested or not.
+        let third = context(v(-0.8, 0.0), &[v(0.33, 0.0)]);
+        assert!(!third.second_to_ball && third.ball_contested);
+        assert_ne!(select_level(&third, &rule), Level::DashToBall);
+        // The default rule has no such rule: robot 1 leaves the ball to its mate.
+        assert_ne!(
+            select_level(&contested, &RuleConfig::default()),
+            Level::DashToBall
         );
     }
 
