@@ -350,13 +350,19 @@ pub fn rule_context(
         PressMeasure::Sum => opponent_repulsion(p, &view.opponents, w),
         PressMeasure::Nearest => nearest_opponent_repulsion(p, &view.opponents, w),
     };
-    // The robot that goes for the ball: the highest AR_B, ties to the lower shirt number.
+    // The robot that goes for the ball: the highest AR_B, ties to the lower shirt number;
+    // and the next one for it (`second`), by the same order.
+    let ranks_above = |(n, ar): (u8, f32), (m, best): (u8, f32)| ar > best || (ar == best && n < m);
     let mut chaser = (view.number, potentials.ar_b);
+    let mut second: Option<(u8, f32)> = None;
     let mut free: Option<(u8, f32)> = None;
     for &(number, t) in &view.teammates {
-        let ar = ball_attraction(t, view.ball, w);
-        if ar > chaser.1 || (ar == chaser.1 && number < chaser.0) {
-            chaser = (number, ar);
+        let candidate = (number, ball_attraction(t, view.ball, w));
+        if ranks_above(candidate, chaser) {
+            second = Some(chaser);
+            chaser = candidate;
+        } else if second.is_none_or(|s| ranks_above(candidate, s)) {
+            second = Some(candidate);
         }
         let p = press_at(t);
         // Strictly lower wins, so ties keep the lowest shirt number (teammates come sorted).
@@ -365,19 +371,6 @@ pub fn rule_context(
         }
     }
     let nearest = chaser.0 == view.number;
-    // The next robot for the ball: the highest AR_B after the chaser's, same tie-break.
-    let mut second: Option<(u8, f32)> = None;
-    for (number, ar) in std::iter::once((view.number, potentials.ar_b)).chain(
-        view.teammates
-            .iter()
-            .map(|&(number, t)| (number, ball_attraction(t, view.ball, w))),
-    ) {
-        if number != chaser.0
-            && second.is_none_or(|(n, best)| ar > best || (ar == best && number < n))
-        {
-            second = Some((number, ar));
-        }
-    }
     let ball_contested = view
         .opponents
         .iter()
@@ -549,8 +542,8 @@ mod tests {
     #[test]
     fn the_second_robot_joins_only_a_contested_ball() {
         // Robot 1 at (0, 0), a mate nearer the ball at (0.2, 0), another further at (-0.6, 0).
-        // With `SecondNearestToBall, BallContested` before the other no-ball rules, robot 1
-        // goes for the ball when an opponent is as near it as the mate, and not otherwise.
+        // With the rule of docs/ablations/s29.second.ron, robot 1 goes for the ball when an
+        // opponent is as near it as the mate, and not otherwise.
         let pitch = Pitch::from_size(PitchSize::Middle, 5);
         let context = |me: Vec2, opponents: &[Vec2]| {
             let view = LocalView {
@@ -568,19 +561,12 @@ mod tests {
             let p = potentials(&view, &w);
             rule_context(&view, &p, &pitch, &w, PressMeasure::Nearest)
         };
-        let mut rule = RuleConfig::default();
-        rule.rules.insert(
-            9,
-            Rule {
-                when: vec![
-                    Condition::NoBall,
-                    Condition::NotKeeper,
-                    Condition::SecondNearestToBall,
-                    Condition::BallContested,
-                ],
-                level: Level::DashToBall,
-            },
-        );
+        // The arm of docs/ablations/ (ABLATIONS round 29), as users run it.
+        let rule = crate::logic::config::SimConfig::from_ron(include_str!(
+            "../../docs/ablations/s29.second.ron"
+        ))
+        .expect("s29.second.ron is a valid config")
+        .rule;
         let free = context(v(0.0, 0.0), &[v(-0.5, 0.6)]);
         assert!(free.second_to_ball && !free.ball_contested && !free.nearest_to_ball);
         assert_ne!(select_level(&free, &rule), Level::DashToBall);
