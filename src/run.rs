@@ -423,6 +423,16 @@ fn play(
             .policies()
             .each_ref()
             .map(|p| p.as_ref().map(|p| p.games_trained));
+        // A sparring game of training: a stand-in plays one side (config `sparring`).
+        if opts.learn {
+            let kinds = c.kinds_in_game(g);
+            for team in Team::BOTH {
+                let stand_in = (kinds[team] != c.team(team).kind).then_some(kinds[team]);
+                session
+                    .stand_in(team, stand_in)
+                    .map_err(RunError::Invalid)?;
+            }
+        }
         if recording {
             session.start_recording();
         }
@@ -545,6 +555,7 @@ pub fn evaluate(
 ) -> Result<EvalRow, RunError> {
     let mut c = config.clone();
     c.seed = e.seed;
+    c.sparring = None;
     c.cycles_per_game = e.cycles;
     c.team_mut(team.opponent()).kind = opponent;
     c.team_mut(team.opponent()).size = config.team(team).size;

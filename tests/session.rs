@@ -200,3 +200,76 @@ fn the_keeper_starts_in_goal_from_the_size_the_config_says() {
         "{e}"
     );
 }
+
+#[test]
+fn a_stand_in_plays_a_side_while_its_tables_sit_out() {
+    let mut s = session(TeamKind::Aspl, TeamKind::Q, 200);
+    let fresh = s.policies().clone();
+    // Yellow's side is scripted for game 0: blue learns, yellow's table is untouched.
+    s.stand_in(Team::Yellow, Some(TeamKind::Scripted)).unwrap();
+    assert_eq!(s.config().yellow.kind, TeamKind::Scripted);
+    s.play_game();
+    let after0 = s.policies().clone();
+    assert_eq!(after0[Team::Yellow], fresh[Team::Yellow]);
+    assert_ne!(after0[Team::Blue], fresh[Team::Blue]);
+    assert_eq!(after0[Team::Blue].as_ref().unwrap().games_trained, 1);
+    // Game 1 the other way round.
+    s.stand_in(Team::Yellow, None).unwrap();
+    s.stand_in(Team::Blue, Some(TeamKind::Random)).unwrap();
+    s.play_game();
+    let after1 = s.policies().clone();
+    assert_eq!(after1[Team::Blue], after0[Team::Blue]);
+    assert_ne!(after1[Team::Yellow], fresh[Team::Yellow]);
+    assert_eq!(after1[Team::Yellow].as_ref().unwrap().games_trained, 1);
+    // Only between games, and only kinds without tables.
+    s.stand_in(Team::Blue, None).unwrap();
+    assert_eq!(s.config().blue.kind, TeamKind::Aspl);
+    let e = s.stand_in(Team::Blue, Some(TeamKind::Q)).unwrap_err();
+    assert!(e.contains("scripted or random"), "{e}");
+    s.run_steps(1);
+    let e = s
+        .stand_in(Team::Blue, Some(TeamKind::Scripted))
+        .unwrap_err();
+    assert!(e.contains("between games"), "{e}");
+    let mut human = session(TeamKind::Human, TeamKind::Aspl, 100);
+    let e = human
+        .stand_in(Team::Blue, Some(TeamKind::Scripted))
+        .unwrap_err();
+    assert!(e.contains("from outside"), "{e}");
+}
+
+#[test]
+fn training_plays_the_configs_sparring_games_with_stand_ins() {
+    let mut c = common::config(2, TeamKind::Aspl, TeamKind::Q, 150, 12);
+    c.sparring = Some(aspl_soccer::logic::config::Sparring {
+        kind: TeamKind::Scripted,
+        every: 2,
+    });
+    let dir = tempfile::tempdir().unwrap();
+    let trained =
+        aspl_soccer::run::run(&common::options(c.clone(), 4, dir.path().join("run"))).unwrap();
+    // The same games by hand: game 1 yellow's side is scripted, game 3 blue's.
+    let mut s = Session::new(c, PerTeam::default(), Learning::run(4)).unwrap();
+    let mut by_hand = Vec::new();
+    for (game, side) in [
+        (0, None),
+        (1, Some(Team::Yellow)),
+        (2, None),
+        (3, Some(Team::Blue)),
+    ] {
+        for team in Team::BOTH {
+            let stand_in = (side == Some(team)).then_some(TeamKind::Scripted);
+            s.stand_in(team, stand_in).unwrap();
+        }
+        let r = s.play_game();
+        assert_eq!(r.game, game);
+        by_hand.push(r);
+    }
+    assert_eq!(trained.games, by_hand);
+    assert_eq!(&trained.policies, s.policies());
+    let games = trained
+        .policies
+        .each_ref()
+        .map(|p| p.as_ref().unwrap().games_trained);
+    assert_eq!(games, PerTeam::new(3, 3));
+}

@@ -17,6 +17,7 @@ use super::discretize::StateEncoding;
 use super::field::PotentialWeights;
 use super::pitch::{Pitch, PitchSize, RobotId, Team};
 use super::qlearning::LearnConfig;
+use super::team::PerTeam;
 
 /// The commented default configuration, as printed by `aspl-soccer config`.
 pub static DEFAULT_CONFIG_RON: &str = include_str!("default_config.ron");
@@ -172,6 +173,37 @@ pub struct SimConfig {
     pub referee: RefereeConfig,
     /// What counts as a shot, a pass and a collision (Table 2).
     pub metrics: MetricRules,
+    /// Training games against a fixed sparring partner between the head-to-head games
+    /// (`None`: every game is head to head, as in the paper). Read by `train` and
+    /// `experiment`, not by evaluation.
+    pub sparring: Option<Sparring>,
+}
+
+/// Sparring games: in every `every`-th game one side is played by `kind` instead of its own
+/// team, whose tables sit the game out untouched. The side alternates: the first sparring
+/// game stands in for yellow (so blue trains against `kind`), the next for blue, and so on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sparring {
+    /// The stand-in: `scripted` or `random` (a kind without tables).
+    pub kind: TeamKind,
+    /// Every `every`-th game is a sparring game (1: every game; 2: games 2, 4, 6, ...).
+    pub every: u32,
+}
+
+impl Sparring {
+    /// The side `kind` plays in game `game` (from 0), if it is a sparring game.
+    pub fn stands_in(&self, game: u32) -> Option<Team> {
+        let every = self.every.max(1);
+        if !(game + 1).is_multiple_of(every) {
+            return None;
+        }
+        Some(if (game / every).is_multiple_of(2) {
+            Team::Yellow
+        } else {
+            Team::Blue
+        })
+    }
 }
 
 impl Default for TeamConfig {
@@ -213,6 +245,7 @@ impl Default for SimConfig {
             learning: LearnConfig::default(),
             referee: RefereeConfig::default(),
             metrics: MetricRules::default(),
+            sparring: None,
         }
     }
 }
@@ -624,7 +657,33 @@ impl SimConfig {
         )?;
         positive("metrics.pass_lane_m", m.pass_lane_m)?;
         non_negative("metrics.collision_gap_s", m.collision_gap_s)?;
+        if let Some(sp) = &self.sparring {
+            if !matches!(sp.kind, TeamKind::Scripted | TeamKind::Random) {
+                return Err(out_of_range(
+                    "sparring.kind",
+                    sp.kind,
+                    "must be scripted or random (a stand-in keeps no tables)",
+                ));
+            }
+            if !(1..=1000).contains(&sp.every) {
+                return Err(out_of_range(
+                    "sparring.every",
+                    sp.every,
+                    "must be 1 to 1000 games",
+                ));
+            }
+        }
         Ok(())
+    }
+
+    /// The kind each side plays in game `game` (from 0) of a training run: its own, or the
+    /// sparring partner's in a sparring game.
+    pub fn kinds_in_game(&self, game: u32) -> PerTeam<TeamKind> {
+        let mut kinds = PerTeam::from_fn(|t| self.team(t).kind);
+        if let Some(side) = self.sparring.and_then(|s| s.stands_in(game)) {
+            kinds[side] = self.sparring.expect("checked above").kind;
+        }
+        kinds
     }
 }
 
@@ -695,6 +754,47 @@ mod tests {
                 .unwrap_err()
                 .contains("aspl, q, scripted, random")
         );
+    }
+
+    #[test]
+    fn sparring_alternates_the_side_it_stands_in_for() {
+        let c = SimConfig::from_ron("(sparring: Some((kind: scripted, every: 2)))").unwrap();
+        let yellow: Vec<TeamKind> = (0..8).map(|g| c.kinds_in_game(g)[Team::Yellow]).collect();
+        let blue: Vec<TeamKind> = (0..8).map(|g| c.kinds_in_game(g)[Team::Blue]).collect();
+        use TeamKind::{Aspl, Q, Scripted};
+        assert_eq!(yellow, [Q, Scripted, Q, Q, Q, Scripted, Q, Q]);
+        assert_eq!(
+            blue,
+            [Aspl, Aspl, Aspl, Scripted, Aspl, Aspl, Aspl, Scripted]
+        );
+        let every = SimConfig::from_ron("(sparring: Some((kind: random, every: 1)))").unwrap();
+        let sides: Vec<Option<Team>> = (0..4)
+            .map(|g| every.sparring.unwrap().stands_in(g))
+            .collect();
+        assert_eq!(
+            sides,
+            [
+                Some(Team::Yellow),
+                Some(Team::Blue),
+                Some(Team::Yellow),
+                Some(Team::Blue)
+            ]
+        );
+        let none = SimConfig::default();
+        assert!((0..50).all(|g| none.kinds_in_game(g) == PerTeam::new(Aspl, Q)));
+    }
+
+    #[test]
+    fn a_sparring_partner_keeps_no_tables() {
+        let e = err("(sparring: Some((kind: q, every: 2)))");
+        assert!(
+            e.contains("sparring.kind") && e.contains("scripted or random"),
+            "{e}"
+        );
+        let e = err("(sparring: Some((kind: scripted, every: 0)))");
+        assert!(e.contains("sparring.every"), "{e}");
+        let e = err("(sparring: Some((kind: scripted)))");
+        assert!(e.contains("every"), "{e}");
     }
 
     #[test]

@@ -62,6 +62,7 @@ fn log_finished_game(
     state: Res<MatchState>,
     stats: Res<GameStats>,
     control: Res<LearnControl>,
+    config: Res<MatchConfig>,
     mut policies: ResMut<Policies>,
     mut log: ResMut<GameLog>,
 ) {
@@ -69,8 +70,10 @@ fn log_finished_game(
         return;
     }
     for (team, p) in policies.0.pairs_mut() {
+        // Tables that sat a game out behind a stand-in did not play it.
         if let Some(p) = p
             && control.learning[team]
+            && config.0.team(team).kind.learns()
         {
             p.games_trained += 1;
         }

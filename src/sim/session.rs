@@ -8,7 +8,8 @@
 //! - Stepping: one loop, [`Session::step_until`] (a step limit, a wall-clock deadline
 //!   checked at cycle boundaries, and a look at every step), and [`Session::play_game`].
 //! - Commands: [`Session::new_game`], [`Session::place_ball`], [`Session::drive`],
-//!   [`Session::set_learning`], [`Session::replace_policy`], [`Session::update_live`].
+//!   [`Session::set_learning`], [`Session::replace_policy`], [`Session::update_live`],
+//!   [`Session::stand_in`].
 //! - Views: [`Session::robots`], [`Session::ball`], [`Session::inspect`],
 //!   [`Session::clock`], [`Session::game_stats`], [`Session::log`],
 //!   [`Session::policies`].
@@ -181,6 +182,8 @@ pub struct Between {
 /// so a session can move to another thread (the Python API's worker threads).
 pub struct Session {
     world: World,
+    /// Each side's kind in the config it was built with (a stand-in changes the live one).
+    own_kinds: PerTeam<TeamKind>,
     schedule: BetaSchedule,
     steps: u64,
     recorder: Option<Recorder>,
@@ -203,8 +206,13 @@ impl Session {
             }
         }
         world.resource_mut::<LearnControl>().learning = learning.on;
+        let own_kinds = {
+            let c = &world.resource::<MatchConfig>().0;
+            PerTeam::from_fn(|t| c.team(t).kind)
+        };
         let mut session = Session {
             world,
+            own_kinds,
             schedule: learning.schedule,
             steps: 0,
             recorder: None,
@@ -416,6 +424,41 @@ impl Session {
     /// policies).
     pub fn new_game(&mut self) {
         self.world_mut().resource_mut::<SimControl>().new_game = true;
+    }
+
+    /// Lets `kind`, a kind without tables (scripted or random), play `team`'s side from the
+    /// next game on; `None` gives the side back to its own kind. The team's tables sit the
+    /// games out untouched and stay in [`Session::policies`]. Only between games (before
+    /// the first step, or after a game's last), and not for a human or external team. How
+    /// `train` plays a config's [`crate::logic::config::Sparring`] games.
+    pub fn stand_in(&mut self, team: Team, kind: Option<TeamKind>) -> Result<(), String> {
+        let own = self.own_kinds[team];
+        let kind = kind.unwrap_or(own);
+        if kind != own && !matches!(kind, TeamKind::Scripted | TeamKind::Random) {
+            return Err(format!(
+                "a stand-in for {} must be scripted or random, not `{kind}`",
+                team.name()
+            ));
+        }
+        let t = self.config().team(team);
+        if kind != own && (t.external > 0 || matches!(own, TeamKind::Human | TeamKind::External)) {
+            return Err(format!(
+                "{} is played from outside ({own}); a stand-in cannot take its side",
+                team.name()
+            ));
+        }
+        let state = self.world().resource::<MatchState>();
+        if state.started && !state.game_over {
+            return Err("a stand-in takes a side only between games".into());
+        }
+        if self.config().team(team).kind != kind {
+            self.world_mut()
+                .resource_mut::<MatchConfig>()
+                .0
+                .team_mut(team)
+                .kind = kind;
+        }
+        Ok(())
     }
 
     /// Puts robots and ball back to the kick-off positions at the next step (a new trial),
