@@ -208,6 +208,9 @@ fn a_stand_in_plays_a_side_while_its_tables_sit_out() {
     // Yellow's side is scripted for game 0: blue learns, yellow's table is untouched.
     s.stand_in(Team::Yellow, Some(TeamKind::Scripted)).unwrap();
     assert_eq!(s.config().yellow.kind, TeamKind::Scripted);
+    // Fresh tables for the side are still of its own kind.
+    s.replace_policy(Team::Yellow, None);
+    assert_eq!(s.policies()[Team::Yellow], fresh[Team::Yellow]);
     s.play_game();
     let after0 = s.policies().clone();
     assert_eq!(after0[Team::Yellow], fresh[Team::Yellow]);

@@ -522,8 +522,9 @@ impl Session {
     pub fn replace_policy(&mut self, team: Team, policy: Option<TeamPolicy>) {
         let policy = policy.or_else(|| {
             let c = self.config();
-            let t = c.team(team);
-            TeamPolicy::new(t.kind, t.size, c.state.states(), &c.learning)
+            // The team's own kind, also while a stand-in plays its side.
+            let kind = self.own_kinds[team];
+            TeamPolicy::new(kind, c.team(team).size, c.state.states(), &c.learning)
         });
         self.world_mut().resource_mut::<Policies>().0[team] = policy;
         self.apply_schedule();
