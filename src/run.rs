@@ -425,11 +425,9 @@ fn play(
             .map(|p| p.as_ref().map(|p| p.games_trained));
         // A sparring game of training: a stand-in plays one side (config `sparring`).
         if opts.learn {
-            let kinds = c.kinds_in_game(g);
-            for team in Team::BOTH {
-                let stand_in = (kinds[team] != c.team(team).kind).then_some(kinds[team]);
+            for (team, stand_in) in c.stand_ins(g).pairs() {
                 session
-                    .stand_in(team, stand_in)
+                    .stand_in(team, *stand_in)
                     .map_err(RunError::Invalid)?;
             }
         }
@@ -555,7 +553,6 @@ pub fn evaluate(
 ) -> Result<EvalRow, RunError> {
     let mut c = config.clone();
     c.seed = e.seed;
-    c.sparring = None;
     c.cycles_per_game = e.cycles;
     c.team_mut(team.opponent()).kind = opponent;
     c.team_mut(team.opponent()).size = config.team(team).size;

@@ -72,6 +72,12 @@ impl TeamKind {
     pub fn learns(self) -> bool {
         matches!(self, TeamKind::Aspl | TeamKind::Q)
     }
+
+    /// Whether this kind can stand in for a team in a sparring game: it keeps no tables and
+    /// needs no one outside (see [`Sparring`]).
+    pub fn can_stand_in(self) -> bool {
+        matches!(self, TeamKind::Scripted | TeamKind::Random)
+    }
 }
 
 impl fmt::Display for TeamKind {
@@ -658,7 +664,7 @@ impl SimConfig {
         positive("metrics.pass_lane_m", m.pass_lane_m)?;
         non_negative("metrics.collision_gap_s", m.collision_gap_s)?;
         if let Some(sp) = &self.sparring {
-            if !matches!(sp.kind, TeamKind::Scripted | TeamKind::Random) {
+            if !sp.kind.can_stand_in() {
                 return Err(out_of_range(
                     "sparring.kind",
                     sp.kind,
@@ -676,14 +682,16 @@ impl SimConfig {
         Ok(())
     }
 
-    /// The kind each side plays in game `game` (from 0) of a training run: its own, or the
-    /// sparring partner's in a sparring game.
-    pub fn kinds_in_game(&self, game: u32) -> PerTeam<TeamKind> {
-        let mut kinds = PerTeam::from_fn(|t| self.team(t).kind);
-        if let Some(side) = self.sparring.and_then(|s| s.stands_in(game)) {
-            kinds[side] = self.sparring.expect("checked above").kind;
+    /// The stand-in on each side in game `game` (from 0) of a training run: the sparring
+    /// partner on the side it plays in a sparring game, `None` where a team plays itself.
+    pub fn stand_ins(&self, game: u32) -> PerTeam<Option<TeamKind>> {
+        let mut stand_ins = PerTeam::new(None, None);
+        if let Some(sp) = self.sparring
+            && let Some(side) = sp.stands_in(game)
+        {
+            stand_ins[side] = Some(sp.kind);
         }
-        kinds
+        stand_ins
     }
 }
 
@@ -759,14 +767,11 @@ mod tests {
     #[test]
     fn sparring_alternates_the_side_it_stands_in_for() {
         let c = SimConfig::from_ron("(sparring: Some((kind: scripted, every: 2)))").unwrap();
-        let yellow: Vec<TeamKind> = (0..8).map(|g| c.kinds_in_game(g)[Team::Yellow]).collect();
-        let blue: Vec<TeamKind> = (0..8).map(|g| c.kinds_in_game(g)[Team::Blue]).collect();
-        use TeamKind::{Aspl, Q, Scripted};
-        assert_eq!(yellow, [Q, Scripted, Q, Q, Q, Scripted, Q, Q]);
-        assert_eq!(
-            blue,
-            [Aspl, Aspl, Aspl, Scripted, Aspl, Aspl, Aspl, Scripted]
-        );
+        let yellow: Vec<_> = (0..8).map(|g| c.stand_ins(g)[Team::Yellow]).collect();
+        let blue: Vec<_> = (0..8).map(|g| c.stand_ins(g)[Team::Blue]).collect();
+        let s = Some(TeamKind::Scripted);
+        assert_eq!(yellow, [None, s, None, None, None, s, None, None]);
+        assert_eq!(blue, [None, None, None, s, None, None, None, s]);
         let every = SimConfig::from_ron("(sparring: Some((kind: random, every: 1)))").unwrap();
         let sides: Vec<Option<Team>> = (0..4)
             .map(|g| every.sparring.unwrap().stands_in(g))
@@ -781,7 +786,7 @@ mod tests {
             ]
         );
         let none = SimConfig::default();
-        assert!((0..50).all(|g| none.kinds_in_game(g) == PerTeam::new(Aspl, Q)));
+        assert!((0..50).all(|g| none.stand_ins(g) == PerTeam::new(None, None)));
     }
 
     #[test]

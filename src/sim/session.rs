@@ -434,7 +434,7 @@ impl Session {
     pub fn stand_in(&mut self, team: Team, kind: Option<TeamKind>) -> Result<(), String> {
         let own = self.own_kinds[team];
         let kind = kind.unwrap_or(own);
-        if kind != own && !matches!(kind, TeamKind::Scripted | TeamKind::Random) {
+        if kind != own && !kind.can_stand_in() {
             return Err(format!(
                 "a stand-in for {} must be scripted or random, not `{kind}`",
                 team.name()
