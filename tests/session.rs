@@ -276,3 +276,57 @@ fn training_plays_the_configs_sparring_games_with_stand_ins() {
         .map(|p| p.as_ref().unwrap().games_trained);
     assert_eq!(games, PerTeam::new(3, 3));
 }
+
+#[test]
+fn a_levels_neutral_action_is_what_untried_states_play() {
+    use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
+    use aspl_soccer::logic::qlearning::NeutralAction;
+    // Every level but Search gets its own neutral parameters; Search keeps offset 0, force ¾.
+    let moved: Vec<NeutralAction> = Level::ALL
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| **l != Level::Search)
+        .map(|(i, &level)| NeutralAction {
+            level,
+            offset: i % 5,
+            force: (i + 1) % 5,
+        })
+        .collect();
+    let expected = |level: Level| {
+        moved
+            .iter()
+            .find(|o| o.level == level)
+            .map_or(NEUTRAL_ACTION, |o| action_index(o.offset, o.force))
+    };
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Scripted, 300, 5);
+    c.learning.neutral_actions = moved.clone();
+    let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
+    // The fresh tables hold the prior on each row's own level's neutral action.
+    let prior = s.config().learning.neutral_prior;
+    let table = &s.policies()[Team::Blue].as_ref().unwrap().tables[0];
+    for (r, level) in Level::ALL
+        .iter()
+        .enumerate()
+        .chain([(8 * 7 + 3, &Level::DashToBall)])
+    {
+        let row = table.row(r);
+        assert_eq!(row[expected(*level)], prior, "{level:?}");
+        assert_eq!(row.iter().filter(|&&v| v != 0.0).count(), 1, "{level:?}");
+    }
+    // Frozen and untrained, every decision is its level's neutral action.
+    let mut seen = std::collections::BTreeSet::new();
+    for _ in 0..200 {
+        s.run_cycle();
+        for n in 1..=3 {
+            let i = s
+                .inspect(RobotId {
+                    team: Team::Blue,
+                    number: n,
+                })
+                .unwrap();
+            assert_eq!(i.action, expected(i.level), "{:?}", i.level);
+            seen.insert(i.level);
+        }
+    }
+    assert!(seen.len() >= 3, "levels played: {seen:?}");
+}

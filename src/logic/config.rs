@@ -639,6 +639,9 @@ impl SimConfig {
             false,
             false,
         )?;
+        if let Some((entry, allowed)) = l.neutral_actions_problem() {
+            return Err(out_of_range("learning.neutral_actions", entry, allowed));
+        }
         check(
             "learning.greedy_pessimism",
             l.greedy_pessimism,
@@ -800,6 +803,30 @@ mod tests {
         assert!(e.contains("sparring.every"), "{e}");
         let e = err("(sparring: Some((kind: scripted)))");
         assert!(e.contains("every"), "{e}");
+    }
+
+    #[test]
+    fn neutral_actions_name_a_level_once_with_indices_in_range() {
+        use crate::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
+        let e = err("(learning: (neutral_actions: [(level: Pass, offset: 5, force: 1)]))");
+        assert!(
+            e.contains("learning.neutral_actions")
+                && e.contains("offset: 5")
+                && e.contains("0 to 4"),
+            "{e}"
+        );
+        let e = err(
+            "(learning: (neutral_actions: [(level: Pass, offset: 1, force: 1), \
+             (level: Pass, offset: 2, force: 4)]))",
+        );
+        assert!(e.contains("once"), "{e}");
+        let c = SimConfig::from_ron(
+            "(learning: (neutral_actions: [(level: DashToBall, offset: 4, force: 0)]))",
+        )
+        .unwrap();
+        let n = c.learning.neutral_by_level();
+        assert_eq!(n[Level::DashToBall.index()], action_index(4, 0));
+        assert_eq!(n[Level::Pass.index()], NEUTRAL_ACTION);
     }
 
     #[test]

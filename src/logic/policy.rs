@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::aspl::{ALL_ACTIONS, LEVELS, Level, NEUTRAL_ACTION, SUBSPACE};
+use super::aspl::{ALL_ACTIONS, LEVELS, Level, SUBSPACE};
 use super::config::TeamKind;
 use super::discretize::StateEncoding;
 use super::qlearning::{LearnConfig, QTable};
@@ -78,8 +78,17 @@ impl TeamPolicy {
                 } else {
                     team_size
                 };
+                // Row `state · LEVELS + level` (`row_of`): its level's neutral action.
+                let neutral = learning.neutral_by_level();
                 (0..n)
-                    .map(|_| QTable::with_prior(states * LEVELS, SUBSPACE, NEUTRAL_ACTION, prior))
+                    .map(|_| {
+                        QTable::with_priors(
+                            states * LEVELS,
+                            SUBSPACE,
+                            |r| neutral[r % LEVELS],
+                            prior,
+                        )
+                    })
                     .collect()
             }
             TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],

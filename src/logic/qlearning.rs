@@ -32,6 +32,21 @@ use std::collections::VecDeque;
 use bevy::math::ops;
 use serde::{Deserialize, Serialize};
 
+use super::aspl::{DIRECTIONS, FORCES, LEVELS, Level, NEUTRAL_ACTION, action_index};
+
+/// A level's neutral parameters in place of the default (offset 0, force ¾ F_max): what an
+/// ASPL robot plays in a state its table has not tried, and where the neutral prior sits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NeutralAction {
+    /// The level whose neutral parameters change.
+    pub level: Level,
+    /// Index into DP, 0 to 4: offsets −π/2, −π/4, 0, π/4, π/2.
+    pub offset: usize,
+    /// Index into FP, 0 to 4: forces 0, ¼, ½, ¾ and 1 of F_max.
+    pub force: usize,
+}
+
 /// Whose experience an ASPL team's tables hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AsplTable {
@@ -95,6 +110,9 @@ pub struct LearnConfig {
     /// single outcome, so with a constant α an entry's value is little more than the outcome
     /// of the last trial that touched it.
     pub first_visit: bool,
+    /// Levels whose neutral parameters differ from offset 0, force ¾ F_max (SPEC 6); empty
+    /// is the specification's reading. Used to measure what a level's subspace can move.
+    pub neutral_actions: Vec<NeutralAction>,
 }
 
 impl Default for LearnConfig {
@@ -113,7 +131,40 @@ impl Default for LearnConfig {
             hold_cycles: 30,
             aspl_table: AsplTable::SharedAllHistories,
             first_visit: false,
+            neutral_actions: Vec::new(),
         }
+    }
+}
+
+impl LearnConfig {
+    /// The neutral action of each level, by [`Level::index`].
+    pub fn neutral_by_level(&self) -> [usize; LEVELS] {
+        let mut n = [NEUTRAL_ACTION; LEVELS];
+        for o in &self.neutral_actions {
+            n[o.level.index()] = action_index(o.offset, o.force);
+        }
+        n
+    }
+
+    /// The entry of `neutral_actions` that is not valid, with what is allowed: an index out
+    /// of range or a level named twice.
+    pub fn neutral_actions_problem(&self) -> Option<(String, &'static str)> {
+        for (i, o) in self.neutral_actions.iter().enumerate() {
+            let entry = format!(
+                "(level: {:?}, offset: {}, force: {})",
+                o.level, o.offset, o.force
+            );
+            if o.offset >= DIRECTIONS || o.force >= FORCES {
+                return Some((
+                    entry,
+                    "offset and force must each be 0 to 4 (indices into DP and FP)",
+                ));
+            }
+            if self.neutral_actions[..i].iter().any(|p| p.level == o.level) {
+                return Some((entry, "each level may be named once"));
+            }
+        }
+        None
     }
 }
 
@@ -158,10 +209,20 @@ impl QTable {
     /// A table whose every row starts with `value` for `action` and 0 elsewhere: a prior
     /// that the first real update of that entry replaces (its step is 1/1).
     pub fn with_prior(rows: usize, width: usize, action: usize, value: f32) -> QTable {
+        QTable::with_priors(rows, width, |_| action, value)
+    }
+
+    /// As [`QTable::with_prior`], with row `r`'s prior on action `action(r)`.
+    pub fn with_priors(
+        rows: usize,
+        width: usize,
+        action: impl Fn(usize) -> usize,
+        value: f32,
+    ) -> QTable {
         let mut t = QTable::new(rows, width);
         if value != 0.0 {
             for r in 0..rows {
-                t.values[r * width + action] = value;
+                t.values[r * width + action(r)] = value;
             }
         }
         t

@@ -9,9 +9,7 @@ use super::{
     MatchConfig, MatchPitch, MatchState, Perception, Policies, PotentialField, Robot, RobotRng,
     SimSystems,
 };
-use crate::logic::aspl::{
-    ALL_ACTIONS, Level, NEUTRAL_ACTION, SUBSPACE, action_index, rule_context, select_level,
-};
+use crate::logic::aspl::{ALL_ACTIONS, Level, SUBSPACE, action_index, rule_context, select_level};
 use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
 use crate::logic::policy::row_of;
@@ -117,6 +115,7 @@ fn choose_actions(
     );
     let pessimism = config.learning.greedy_pessimism;
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
+    let neutral = config.learning.neutral_by_level();
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng, external) in
         &mut robots
     {
@@ -126,7 +125,7 @@ fn choose_actions(
             let (lvl, action) = match external.0 {
                 Some(ExternalAction::Subspace(a)) => (level.0, a),
                 Some(ExternalAction::Level(l, a)) => (l, a),
-                None | Some(ExternalAction::Raw { .. }) => (level.0, NEUTRAL_ACTION),
+                None | Some(ExternalAction::Raw { .. }) => (level.0, neutral[level.0.index()]),
             };
             level.0 = lvl;
             *chosen = ChosenAction {
@@ -170,6 +169,7 @@ fn choose_actions(
                 let table = &policy.tables[policy.table_for(robot.id.number)];
                 let row = row_of(kind, s, level.0).row;
                 // Unseen states and actions fall back to the level's neutral parameters.
+                let n = neutral[level.0.index()];
                 let a = choose_in_row(
                     table,
                     row,
@@ -177,12 +177,12 @@ fn choose_actions(
                     all_histories && control.learning[team],
                     beta,
                     pessimism,
-                    Some(NEUTRAL_ACTION),
+                    Some(n),
                     &mut rng.0,
                     &mut weights,
                     &mut learner.history,
                 )
-                .unwrap_or(NEUTRAL_ACTION);
+                .unwrap_or(n);
                 (level.0, a)
             }
             TeamKind::Q => {
