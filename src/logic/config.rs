@@ -830,6 +830,27 @@ mod tests {
     }
 
     #[test]
+    fn every_committed_config_loads() {
+        // The ablations' arms (`experiment --variant NAME=FILE.ron`) and the configs of
+        // docs/configs stay runnable as the config grows.
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+        let mut n = 0;
+        for dir in ["ablations", "configs"] {
+            for e in std::fs::read_dir(root.join(dir)).unwrap() {
+                let path = e.unwrap().path();
+                if path.extension().is_some_and(|x| x == "ron") {
+                    let text = std::fs::read_to_string(&path).unwrap();
+                    if let Err(e) = SimConfig::from_ron(&text) {
+                        panic!("{}: {e}", path.display());
+                    }
+                    n += 1;
+                }
+            }
+        }
+        assert!(n >= 10, "only {n} configs found");
+    }
+
+    #[test]
     fn stuck_ball_is_ten_seconds_of_cycles() {
         assert_eq!(SimConfig::default().stuck_ball_cycles(), 100);
     }
