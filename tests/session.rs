@@ -281,23 +281,22 @@ fn training_plays_the_configs_sparring_games_with_stand_ins() {
 fn a_levels_neutral_action_is_what_untried_states_play() {
     use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
     use aspl_soccer::logic::qlearning::NeutralAction;
-    // Every level but Search gets its own neutral parameters; Search keeps offset 0, force ¾.
+    // Every level gets its own neutral parameters, none of them the default (offset 2,
+    // force 3): (0, 4), (1, 3), (2, 2), (3, 1), (4, 0), (0, 4), ...
     let moved: Vec<NeutralAction> = Level::ALL
         .iter()
         .enumerate()
-        .filter(|(_, l)| **l != Level::Search)
         .map(|(i, &level)| NeutralAction {
             level,
             offset: i % 5,
-            force: (i + 1) % 5,
+            force: 4 - i % 5,
         })
         .collect();
     let expected = |level: Level| {
-        moved
-            .iter()
-            .find(|o| o.level == level)
-            .map_or(NEUTRAL_ACTION, |o| action_index(o.offset, o.force))
+        let o = moved.iter().find(|o| o.level == level).unwrap();
+        action_index(o.offset, o.force)
     };
+    assert!(Level::ALL.iter().all(|&l| expected(l) != NEUTRAL_ACTION));
     let mut c = common::config(3, TeamKind::Aspl, TeamKind::Scripted, 300, 5);
     c.learning.neutral_actions = moved.clone();
     let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
@@ -313,20 +312,41 @@ fn a_levels_neutral_action_is_what_untried_states_play() {
         assert_eq!(row[expected(*level)], prior, "{level:?}");
         assert_eq!(row.iter().filter(|&&v| v != 0.0).count(), 1, "{level:?}");
     }
-    // Frozen and untrained, every decision is its level's neutral action.
+    // Frozen and untrained, every decision is its level's neutral action, from the first
+    // cycle after the kick-off on (whose placeholder choice is no one's: it is not held).
     let mut seen = std::collections::BTreeSet::new();
-    for _ in 0..200 {
+    let mut trials = 0;
+    let mut kick_offs = 0;
+    for c in 0..300 {
         s.run_cycle();
+        // A goal's kick-off puts the placeholder back at the end of its cycle.
+        let now = s.clock().trials;
+        if now != trials {
+            trials = now;
+            kick_offs += 1;
+            continue;
+        }
         for n in 1..=3 {
-            let i = s
-                .inspect(RobotId {
-                    team: Team::Blue,
-                    number: n,
-                })
-                .unwrap();
-            assert_eq!(i.action, expected(i.level), "{:?}", i.level);
+            let id = RobotId {
+                team: Team::Blue,
+                number: n,
+            };
+            let i = s.inspect(id).unwrap();
+            assert_eq!(
+                i.action,
+                expected(i.level),
+                "{:?}, cycle {c}, robot {n}",
+                i.level
+            );
             seen.insert(i.level);
         }
     }
-    assert!(seen.len() >= 3, "levels played: {seen:?}");
+    assert!(
+        seen.contains(&Level::Search) && seen.len() >= 3,
+        "levels played: {seen:?}"
+    );
+    assert!(
+        kick_offs >= 1,
+        "no goal in 300 cycles: the kick-off went untested"
+    );
 }

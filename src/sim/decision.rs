@@ -152,7 +152,10 @@ fn choose_actions(
             TeamKind::Aspl => chosen.level == level.0,
             _ => chosen.state == s,
         };
-        if kind.learns() && chosen.held + 1 < config.learning.hold_cycles && situation_lasts {
+        if kind.learns()
+            && chosen.held.saturating_add(1) < config.learning.hold_cycles
+            && situation_lasts
+        {
             chosen.held += 1;
             chosen.state = s;
             chosen.kicked = false;

@@ -79,7 +79,8 @@ pub struct ChosenAction {
     pub state: u32,
     /// Whether the robot already kicked in this cycle (one kick per cycle).
     pub kicked: bool,
-    /// Decision cycles this choice has been held for.
+    /// Decision cycles this choice has been held for; `u32::MAX` for the placeholder of a
+    /// kick-off, which no one chose, so the first decision after it is always a fresh one.
     pub held: u32,
 }
 
@@ -91,7 +92,7 @@ impl Default for ChosenAction {
             receiver: None,
             state: 0,
             kicked: false,
-            held: 0,
+            held: u32::MAX,
         }
     }
 }
