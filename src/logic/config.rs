@@ -16,7 +16,7 @@ use super::attempts::MetricRules;
 use super::discretize::StateEncoding;
 use super::field::PotentialWeights;
 use super::pitch::{Pitch, PitchSize, RobotId, Team};
-use super::qlearning::LearnConfig;
+use super::qlearning::{LearnConfig, NeutralProblem};
 use super::team::PerTeam;
 
 /// The commented default configuration, as printed by `aspl-soccer config`.
@@ -639,8 +639,21 @@ impl SimConfig {
             false,
             false,
         )?;
-        if let Some((entry, allowed)) = l.neutral_actions_problem() {
-            return Err(out_of_range("learning.neutral_actions", entry, allowed));
+        match l.neutral_actions_problem() {
+            Some(NeutralProblem::OutOfRange(entry)) => {
+                return Err(out_of_range(
+                    "learning.neutral_actions",
+                    entry,
+                    "offset and force must each be 0 to 4 (indices into DP and FP)",
+                ));
+            }
+            Some(NeutralProblem::Twice(level)) => {
+                return Err(ConfigError::Parse(format!(
+                    "`learning.neutral_actions` names {level:?} more than once (each level \
+                     may be named once)"
+                )));
+            }
+            None => {}
         }
         check(
             "learning.greedy_pessimism",
@@ -819,7 +832,7 @@ mod tests {
             "(learning: (neutral_actions: [(level: Pass, offset: 1, force: 1), \
              (level: Pass, offset: 2, force: 4)]))",
         );
-        assert!(e.contains("once"), "{e}");
+        assert!(e.contains("names Pass more than once"), "{e}");
         let c = SimConfig::from_ron(
             "(learning: (neutral_actions: [(level: DashToBall, offset: 4, force: 0)]))",
         )

@@ -62,8 +62,9 @@ pub struct TeamPolicy {
 
 impl TeamPolicy {
     /// Fresh tables for a learning team of `team_size` robots, or `None` for a kind that
-    /// does not learn. ASPL rows start with `learning.neutral_prior` on the neutral action;
-    /// `learning.aspl_table` says whether each robot has its own table.
+    /// does not learn. ASPL rows start with `learning.neutral_prior` on their level's neutral
+    /// action (`learning.neutral_actions`); `learning.aspl_table` says whether each robot has
+    /// its own table.
     pub fn new(
         kind: TeamKind,
         team_size: usize,

@@ -137,7 +137,8 @@ impl Default for LearnConfig {
 }
 
 impl LearnConfig {
-    /// The neutral action of each level, by [`Level::index`].
+    /// The neutral action of each level, by [`Level::index`]. The indices are taken as they
+    /// are: a match validates its config first ([`Self::neutral_actions_problem`]).
     pub fn neutral_by_level(&self) -> [usize; LEVELS] {
         let mut n = [NEUTRAL_ACTION; LEVELS];
         for o in &self.neutral_actions {
@@ -146,26 +147,31 @@ impl LearnConfig {
         n
     }
 
-    /// The entry of `neutral_actions` that is not valid, with what is allowed: an index out
-    /// of range or a level named twice.
-    pub fn neutral_actions_problem(&self) -> Option<(String, &'static str)> {
+    /// What is wrong with `neutral_actions`, if anything: an index out of range or a level
+    /// named twice.
+    pub fn neutral_actions_problem(&self) -> Option<NeutralProblem> {
         for (i, o) in self.neutral_actions.iter().enumerate() {
-            let entry = format!(
-                "(level: {:?}, offset: {}, force: {})",
-                o.level, o.offset, o.force
-            );
             if o.offset >= DIRECTIONS || o.force >= FORCES {
-                return Some((
-                    entry,
-                    "offset and force must each be 0 to 4 (indices into DP and FP)",
-                ));
+                return Some(NeutralProblem::OutOfRange(format!(
+                    "(level: {:?}, offset: {}, force: {})",
+                    o.level, o.offset, o.force
+                )));
             }
             if self.neutral_actions[..i].iter().any(|p| p.level == o.level) {
-                return Some((entry, "each level may be named once"));
+                return Some(NeutralProblem::Twice(o.level));
             }
         }
         None
     }
+}
+
+/// Why a config's `learning.neutral_actions` cannot be used.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NeutralProblem {
+    /// This entry's offset or force is not an index 0 to 4.
+    OutOfRange(String),
+    /// This level has more than one entry.
+    Twice(Level),
 }
 
 /// β after `done` of `total` games: linear from `beta_start` to `beta_end`.
