@@ -441,7 +441,8 @@ impl Session {
             ));
         }
         let t = self.config().team(team);
-        if kind != own && (t.external > 0 || matches!(own, TeamKind::Human | TeamKind::External)) {
+        let (live, external) = (t.kind, t.external);
+        if kind != own && (external > 0 || matches!(own, TeamKind::Human | TeamKind::External)) {
             return Err(format!(
                 "{} is played from outside ({own}); a stand-in cannot take its side",
                 team.name()
@@ -451,7 +452,7 @@ impl Session {
         if state.started && !state.game_over {
             return Err("a stand-in takes a side only between games".into());
         }
-        if self.config().team(team).kind != kind {
+        if live != kind {
             self.world_mut()
                 .resource_mut::<MatchConfig>()
                 .0
