@@ -278,6 +278,58 @@ fn training_plays_the_configs_sparring_games_with_stand_ins() {
 }
 
 #[test]
+fn with_a_level_backoff_untried_states_play_what_their_level_found_best() {
+    use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
+    use aspl_soccer::logic::policy::TeamPolicy;
+    let best = |level: Level| action_index(level.index() % 5, 4);
+    assert!(Level::ALL.iter().all(|&l| best(l) != NEUTRAL_ACTION));
+    let run = |backoff: f32| {
+        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Scripted, 300, 5);
+        c.learning.level_backoff = backoff;
+        // Each level's experience sits in one state that play never reaches (the last: every
+        // part at its top, the teammate bit set, which no level keeps): `best` returned 0.9
+        // there in 400 trials.
+        let states = c.state.states();
+        let mut p = TeamPolicy::new(TeamKind::Aspl, 3, states, &c.learning).unwrap();
+        for level in Level::ALL {
+            let row = (states - 1) * 8 + level.index();
+            for _ in 0..400 {
+                p.tables[0].update(row, best(level), 0.9, 0.01);
+            }
+        }
+        p.tables[0].refresh_means();
+        let mut s = Session::new(c, PerTeam::new(Some(p), None), Learning::frozen()).unwrap();
+        let mut played = std::collections::BTreeMap::new();
+        let mut trials = 0;
+        for _ in 0..300 {
+            s.run_cycle();
+            if s.clock().trials != trials {
+                trials = s.clock().trials;
+                continue;
+            }
+            for n in 1..=3 {
+                let i = s.inspect(RobotId {
+                    team: Team::Blue,
+                    number: n,
+                });
+                let i = i.unwrap();
+                *played
+                    .entry((i.level, i.action == best(i.level)))
+                    .or_insert(0) += 1;
+            }
+        }
+        played
+    };
+    // Leaning on its level, every decision is the level's best; alone, none is (every row
+    // it meets is untried: the neutral action).
+    let leaning = run(10.0);
+    assert!(leaning.len() >= 3, "levels played: {leaning:?}");
+    assert!(leaning.keys().all(|&(_, b)| b), "{leaning:?}");
+    let alone = run(0.0);
+    assert!(alone.keys().all(|&(_, b)| !b), "{alone:?}");
+}
+
+#[test]
 fn a_levels_neutral_action_is_what_untried_states_play() {
     use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
     use aspl_soccer::logic::qlearning::NeutralAction;

@@ -663,6 +663,14 @@ impl SimConfig {
             false,
             false,
         )?;
+        check(
+            "learning.level_backoff",
+            l.level_backoff,
+            0.0,
+            1.0e6,
+            false,
+            false,
+        )?;
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         let m = &self.metrics;
         check("metrics.shot_zone", m.shot_zone, 0.0, 2.0, true, false)?;

@@ -64,7 +64,7 @@ impl TeamPolicy {
     /// Fresh tables for a learning team of `team_size` robots, or `None` for a kind that
     /// does not learn. ASPL rows start with `learning.neutral_prior` on their level's neutral
     /// action (`learning.neutral_actions`); `learning.aspl_table` says whether each robot has
-    /// its own table.
+    /// its own table; with `learning.level_backoff` the tables keep their levels' means.
     pub fn new(
         kind: TeamKind,
         team_size: usize,
@@ -83,12 +83,18 @@ impl TeamPolicy {
                 let neutral = learning.neutral_by_level();
                 (0..n)
                     .map(|_| {
-                        QTable::with_priors(
+                        let t = QTable::with_priors(
                             states * LEVELS,
                             SUBSPACE,
                             |r| neutral[r % LEVELS],
                             prior,
-                        )
+                        );
+                        // `learning.level_backoff` reads each level's means over its rows.
+                        if learning.level_backoff > 0.0 {
+                            t.with_level_means(LEVELS)
+                        } else {
+                            t
+                        }
                     })
                     .collect()
             }
@@ -280,6 +286,7 @@ impl TeamPolicy {
                 }
                 table.set_row(r, values, counts);
             }
+            table.refresh_means();
         }
         policy.games_trained = file.games_trained;
         Ok(policy)
@@ -363,6 +370,33 @@ mod tests {
             let back = TeamPolicy::from_json(&p.to_json(&enc), kind, size, &enc, &learn()).unwrap();
             assert_eq!(back, p);
         }
+    }
+
+    #[test]
+    fn level_means_survive_a_round_trip() {
+        let enc = StateEncoding::default();
+        let learning = LearnConfig {
+            level_backoff: 10.0,
+            aspl_table: crate::logic::qlearning::AsplTable::PerRobot,
+            ..learn()
+        };
+        let mut p = TeamPolicy::new(TeamKind::Aspl, 3, enc.states(), &learning).unwrap();
+        assert!(p.tables.iter().all(QTable::has_level_means));
+        p.tables[1].update(17, 3, 0.625, 1.0);
+        p.tables[1].update(25, 3, -0.25, 1.0);
+        p.tables[1].refresh_means();
+        let (mean, n) = p.tables[1].level_mean(1, 3).unwrap();
+        assert_eq!((mean, n), (0.1875, 2));
+        let back =
+            TeamPolicy::from_json(&p.to_json(&enc), TeamKind::Aspl, 3, &enc, &learning).unwrap();
+        assert_eq!(back, p);
+        // Without the backoff the same file loads with no means.
+        let plain = LearnConfig {
+            level_backoff: 0.0,
+            ..learning.clone()
+        };
+        let plain = TeamPolicy::from_json(&p.to_json(&enc), TeamKind::Aspl, 3, &enc, &plain);
+        assert!(!plain.unwrap().tables[1].has_level_means());
     }
 
     #[test]

@@ -113,6 +113,12 @@ pub struct LearnConfig {
     /// Levels whose neutral parameters differ from offset 0, force ¾ F_max (SPEC 6); empty
     /// is the specification's reading. Used to measure what a level's subspace can move.
     pub neutral_actions: Vec<NeutralAction>,
+    /// How an ASPL row leans on its level's experience in other states: k pseudo-trials. An
+    /// action tried n times in this row is valued `w·Q + (1 − w)·Q̄` with `w = n / (n + k)`,
+    /// where Q̄ is the count-weighted mean of that action over every tried row of the level
+    /// (and its greedy score blends `Q − p/√n` with `Q̄ − p/√N` the same way, N the level's
+    /// trials of it). 0 is the paper's reading: each row stands alone. See [`LevelMeans`].
+    pub level_backoff: f32,
 }
 
 impl Default for LearnConfig {
@@ -132,6 +138,7 @@ impl Default for LearnConfig {
             aspl_table: AsplTable::SharedAllHistories,
             first_visit: false,
             neutral_actions: Vec::new(),
+            level_backoff: 0.0,
         }
     }
 }
@@ -199,6 +206,26 @@ pub struct QTable {
     values: Vec<f32>,
     counts: Vec<u32>,
     visited: Vec<bool>,
+    means: Option<LevelMeans>,
+}
+
+/// The count-weighted mean of each action over the tried entries of a group of rows (row `r`
+/// is in group `r % groups`: an ASPL table's level), kept beside a [`QTable`] for
+/// `learning.level_backoff`.
+///
+/// The means are a function of the table alone, recomputed from scratch (rows in ascending
+/// order, sums in f64) for each (group, action) an update touched, when [`backup`] ends or a
+/// policy is loaded ([`QTable::refresh_means`]): a table trained in memory and the same
+/// table read back from its file hold the same bits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LevelMeans {
+    groups: usize,
+    /// Σ n over the group's rows, by `group · width + action`.
+    n: Vec<u64>,
+    /// Σ n·Q / Σ n, or 0 where Σ n = 0.
+    mean: Vec<f32>,
+    /// Entries changed since the last refresh.
+    dirty: Vec<bool>,
 }
 
 impl QTable {
@@ -209,6 +236,63 @@ impl QTable {
             values: vec![0.0; rows * width],
             counts: vec![0; rows * width],
             visited: vec![false; rows],
+            means: None,
+        }
+    }
+
+    /// This table, keeping the per-group means of [`LevelMeans`] over `groups` groups of rows
+    /// (`row % groups`).
+    pub fn with_level_means(mut self, groups: usize) -> QTable {
+        let cells = groups.max(1) * self.width;
+        self.means = Some(LevelMeans {
+            groups: groups.max(1),
+            n: vec![0; cells],
+            mean: vec![0.0; cells],
+            dirty: vec![true; cells],
+        });
+        self.refresh_means();
+        self
+    }
+
+    /// Whether the table keeps per-group means.
+    pub fn has_level_means(&self) -> bool {
+        self.means.is_some()
+    }
+
+    /// The mean of action `a` over the tried entries of row `r`'s group and how many trials
+    /// it averages, as of the last refresh; `None` without means or with no trial.
+    pub fn level_mean(&self, r: usize, a: usize) -> Option<(f32, u64)> {
+        let m = self.means.as_ref()?;
+        let i = (r % m.groups) * self.width + a;
+        (m.n[i] > 0).then(|| (m.mean[i], m.n[i]))
+    }
+
+    /// Recomputes the means that updates have touched since the last refresh.
+    pub fn refresh_means(&mut self) {
+        let Some(m) = self.means.as_mut() else { return };
+        let (w, rows) = (self.width, self.visited.len());
+        for cell in 0..m.dirty.len() {
+            if !m.dirty[cell] {
+                continue;
+            }
+            let (g, a) = (cell / w, cell % w);
+            let (mut n, mut sum) = (0u64, 0f64);
+            for r in (g..rows).step_by(m.groups) {
+                let c = self.counts[r * w + a];
+                if c > 0 {
+                    n += u64::from(c);
+                    sum += f64::from(c) * f64::from(self.values[r * w + a]);
+                }
+            }
+            m.n[cell] = n;
+            m.mean[cell] = if n > 0 { (sum / n as f64) as f32 } else { 0.0 };
+            m.dirty[cell] = false;
+        }
+    }
+
+    fn touch(&mut self, r: usize, a: usize) {
+        if let Some(m) = self.means.as_mut() {
+            m.dirty[(r % m.groups) * self.width + a] = true;
         }
     }
 
@@ -264,6 +348,9 @@ impl QTable {
         self.values[r * self.width..(r + 1) * self.width].copy_from_slice(values);
         self.counts[r * self.width..(r + 1) * self.width].copy_from_slice(counts);
         self.visited[r] = true;
+        for a in 0..self.width {
+            self.touch(r, a);
+        }
     }
 
     /// `v(i) = max_k Q(i, u_k)` over row `r`.
@@ -282,6 +369,7 @@ impl QTable {
         let q = &mut self.values[i];
         *q += step * (target - *q);
         self.visited[r] = true;
+        self.touch(r, a);
     }
 
     /// Visited rows in ascending order, with their values.
@@ -396,6 +484,7 @@ pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnCon
             e.v
         };
     }
+    table.refresh_means();
 }
 
 /// Fills `out` with the Boltzmann probabilities of `q` at inverse temperature `beta`.
@@ -477,6 +566,69 @@ pub fn greedy_tried(
         }
     }
     best.map(|(i, _)| i)
+}
+
+/// Row `r`'s values leaning on its level's experience with `k` pseudo-trials
+/// (`learning.level_backoff`), into `out`: an action tried n times in the row and at all at
+/// its level becomes `w·Q + (1 − w)·Q̄` with `w = n / (n + k)`; an action never tried at its
+/// level keeps the row's own value (the neutral prior, or 0). Needs `k > 0` and a table with
+/// [`LevelMeans`].
+pub fn backed_off_values(table: &QTable, r: usize, k: f32, out: &mut Vec<f32>) {
+    out.clear();
+    let (q, c) = (table.row(r), table.counts(r));
+    out.extend((0..q.len()).map(|a| match table.level_mean(r, a) {
+        Some((mean, _)) => {
+            let w = c[a] as f32 / (c[a] as f32 + k);
+            w * q[a] + (1.0 - w) * mean
+        }
+        None => q[a],
+    }));
+}
+
+/// [`greedy_tried`] for a row leaning on its level (`learning.level_backoff` = `k` > 0): an
+/// action tried n times in the row and N times at its level is ranked by
+/// `w·(Q − p/√n) + (1 − w)·(Q̄ − p/√N)`, `w = n / (n + k)`, so a state the level has tried
+/// little plays what the level as a whole found best, trusted as far as the level's own
+/// trials allow, and the row's own estimate takes over as its trials pass k. The default
+/// (neutral) action is not discounted and wins ties; actions tried neither in the row nor at
+/// the level do not compete. With `k ≤ 0` or no means this is [`greedy_tried`].
+pub fn greedy_backed_off(
+    table: &QTable,
+    r: usize,
+    k: f32,
+    default: Option<usize>,
+    pessimism: f32,
+) -> Option<usize> {
+    let (q, c) = (table.row(r), table.counts(r));
+    if k <= 0.0 || !table.has_level_means() {
+        return greedy_tried(q, c, default, pessimism);
+    }
+    let own = |a: usize, value: f32, n: u64| {
+        if Some(a) == default {
+            value
+        } else {
+            value - pessimism / (n.max(1) as f32).sqrt()
+        }
+    };
+    let score = |a: usize| match table.level_mean(r, a) {
+        Some((mean, n_level)) => {
+            let w = c[a] as f32 / (c[a] as f32 + k);
+            Some(w * own(a, q[a], u64::from(c[a])) + (1.0 - w) * own(a, mean, n_level))
+        }
+        None if c[a] > 0 || Some(a) == default => Some(own(a, q[a], u64::from(c[a]))),
+        None => None,
+    };
+    let mut best = default.and_then(|d| score(d).map(|s| (d, s)));
+    for a in 0..q.len() {
+        if Some(a) == default {
+            continue;
+        }
+        let Some(s) = score(a) else { continue };
+        if best.is_none_or(|(_, b)| s.total_cmp(&b).is_gt()) {
+            best = Some((a, s));
+        }
+    }
+    best.map(|(a, _)| a)
 }
 
 #[cfg(test)]
@@ -697,5 +849,83 @@ mod tests {
         t.update(9, 0, 1.0, 1.0);
         assert_eq!(t.states_visited(8), 2);
         assert_eq!(t.states_visited(1), 3);
+    }
+
+    /// A table of 4 levels (`row % 4`) and 3 actions with level means.
+    fn level_table() -> QTable {
+        QTable::new(4 * 6, 3).with_level_means(4)
+    }
+
+    #[test]
+    fn level_means_are_count_weighted_and_the_same_after_a_reload() {
+        let mut t = level_table();
+        let h = history(&[(1, 2, 0.0), (5, 2, 0.0), (5, 2, 0.0), (9, 0, 0.0)]);
+        // Rows 1, 5 and 9 are all level 1; action 2 is tried at rows 1 and 5 (twice).
+        backup(&mut t, &h, 1.0, &cfg(1.0, 0.5, 1.0, false));
+        let (q1, q5) = (t.row(1)[2], t.row(5)[2]);
+        assert_eq!(t.counts(5)[2], 2);
+        let (mean, n) = t.level_mean(13, 2).unwrap();
+        assert_eq!(n, 3);
+        assert!(close(mean, (q1 + 2.0 * q5) / 3.0), "{mean} {q1} {q5}");
+        assert_eq!(t.level_mean(13, 0).unwrap().1, 1);
+        // Nothing at level 0, and no mean of an action never tried at level 1.
+        assert_eq!(t.level_mean(0, 2), None);
+        assert_eq!(t.level_mean(1, 1), None);
+        // The same rows set from a file give the same bits.
+        let mut u = level_table();
+        for (r, v) in t.visited_rows() {
+            u.set_row(r, v, t.counts(r));
+        }
+        u.refresh_means();
+        assert_eq!(t, u);
+        // A table without means has none.
+        assert_eq!(QTable::new(8, 3).level_mean(1, 2), None);
+    }
+
+    #[test]
+    fn a_little_tried_row_plays_what_its_level_found_best() {
+        let mut t = level_table();
+        // At level 1 (rows 1, 5, 9, ...), action 2 returned 0.5 in 400 trials elsewhere;
+        // the neutral action 0 returned 0.1.
+        for _ in 0..400 {
+            t.update(5, 2, 0.5, 0.01);
+            t.update(9, 0, 0.1, 0.01);
+        }
+        t.refresh_means();
+        // Row 13 has never been tried: alone it keeps the default; leaning on its level it
+        // plays action 2.
+        assert_eq!(greedy_tried(t.row(13), t.counts(13), Some(0), 2.0), Some(0));
+        assert_eq!(greedy_backed_off(&t, 13, 10.0, Some(0), 2.0), Some(2));
+        assert_eq!(greedy_backed_off(&t, 13, 0.0, Some(0), 2.0), Some(0));
+        // Row 13's own evidence, once it outweighs k, takes over: 200 trials of action 2 at
+        // -0.5 there.
+        for _ in 0..200 {
+            t.update(13, 2, -0.5, 0.01);
+        }
+        t.refresh_means();
+        assert_eq!(greedy_backed_off(&t, 13, 10.0, Some(0), 2.0), Some(0));
+        // Another level (row 14, level 2) has nothing to lean on: the default.
+        assert_eq!(greedy_backed_off(&t, 14, 10.0, Some(0), 2.0), Some(0));
+        assert_eq!(greedy_backed_off(&t, 14, 10.0, None, 2.0), None);
+    }
+
+    #[test]
+    fn backed_off_values_blend_the_row_with_its_level() {
+        let mut t = level_table();
+        t.update(1, 1, 1.0, 1.0);
+        t.update(5, 1, 0.0, 1.0);
+        t.update(5, 1, 0.0, 1.0);
+        t.update(5, 1, 0.0, 1.0);
+        t.refresh_means();
+        // Level mean of action 1: (1·1 + 3·0) / 4 = 0.25.
+        let mut out = Vec::new();
+        backed_off_values(&t, 1, 1.0, &mut out);
+        // Row 1: n = 1, w = 1/2: 0.5·1 + 0.5·0.25.
+        assert!(close(out[1], 0.625), "{out:?}");
+        // Untried at the level: the row's own value.
+        assert_eq!((out[0], out[2]), (0.0, 0.0));
+        // An untried row of the level: the level's mean.
+        backed_off_values(&t, 9, 1.0, &mut out);
+        assert!(close(out[1], 0.25), "{out:?}");
     }
 }

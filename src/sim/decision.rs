@@ -14,7 +14,8 @@ use crate::logic::config::TeamKind;
 use crate::logic::field::potentials;
 use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
-    AsplTable, History, HistoryEntry, QTable, beta_at, boltzmann_sample, greedy_tried,
+    AsplTable, History, HistoryEntry, QTable, backed_off_values, beta_at, boltzmann_sample,
+    greedy_backed_off, greedy_tried,
 };
 use rand::rngs::ChaCha8Rng;
 
@@ -32,6 +33,10 @@ pub(super) fn plugin(app: &mut App) {
 /// The action of one robot in table row `row`: while it learns, a Boltzmann draw recorded
 /// in its history (entry `(row, u, v(row))`, equation 3); otherwise the greedy choice among
 /// tried actions, or `None` when the row offers nothing (the caller's fallback applies).
+///
+/// With `backoff` > 0 (`learning.level_backoff`) and a table that keeps its levels' means,
+/// both choices read the row leaning on its level ([`backed_off_values`],
+/// [`greedy_backed_off`]); the history's v is the row's own max either way.
 fn choose_in_row(
     table: &QTable,
     row: usize,
@@ -39,13 +44,19 @@ fn choose_in_row(
     record_greedy: bool,
     beta: f32,
     pessimism: f32,
+    backoff: f32,
     default: Option<usize>,
     rng: &mut ChaCha8Rng,
-    weights: &mut Vec<f32>,
+    scratch: &mut Scratch,
     history: &mut History,
 ) -> Option<usize> {
+    let backed_off = backoff > 0.0 && table.has_level_means();
     if !learning {
-        let a = greedy_tried(table.row(row), table.counts(row), default, pessimism);
+        let a = if backed_off {
+            greedy_backed_off(table, row, backoff, default, pessimism)
+        } else {
+            greedy_tried(table.row(row), table.counts(row), default, pessimism)
+        };
         if record_greedy && let Some(u) = a {
             history.push(HistoryEntry {
                 row: row as u32,
@@ -55,13 +66,35 @@ fn choose_in_row(
         }
         return a;
     }
-    let u = boltzmann_sample(table.row(row), beta, rng.random::<f32>(), weights);
+    let u = if backed_off {
+        backed_off_values(table, row, backoff, &mut scratch.values);
+        boltzmann_sample(
+            &scratch.values,
+            beta,
+            rng.random::<f32>(),
+            &mut scratch.weights,
+        )
+    } else {
+        boltzmann_sample(
+            table.row(row),
+            beta,
+            rng.random::<f32>(),
+            &mut scratch.weights,
+        )
+    };
     history.push(HistoryEntry {
         row: row as u32,
         action: u as u16,
         v: table.max(row),
     });
     Some(u)
+}
+
+/// Buffers the choice reuses between calls, so the hot path does not allocate.
+#[derive(Default)]
+struct Scratch {
+    weights: Vec<f32>,
+    values: Vec<f32>,
 }
 
 fn update_potentials(
@@ -106,7 +139,7 @@ fn choose_actions(
         &mut RobotRng,
         &ExternalCommand,
     )>,
-    mut weights: Local<Vec<f32>>,
+    mut scratch: Local<Scratch>,
 ) {
     let beta = beta_at(
         &config.learning,
@@ -114,6 +147,7 @@ fn choose_actions(
         control.total_games,
     );
     let pessimism = config.learning.greedy_pessimism;
+    let backoff = config.learning.level_backoff;
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     let neutral = config.learning.neutral_by_level();
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng, external) in
@@ -180,9 +214,10 @@ fn choose_actions(
                     all_histories && control.learning[team],
                     beta,
                     pessimism,
+                    backoff,
                     Some(n),
                     &mut rng.0,
-                    &mut weights,
+                    &mut scratch,
                     &mut learner.history,
                 )
                 .unwrap_or(n);
@@ -199,9 +234,10 @@ fn choose_actions(
                     false,
                     beta,
                     pessimism,
+                    0.0,
                     None,
                     &mut rng.0,
-                    &mut weights,
+                    &mut scratch,
                     &mut learner.history,
                 )
                 .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS));
