@@ -326,6 +326,7 @@ fn with_a_level_backoff_untried_states_play_what_their_level_found_best() {
     assert!(leaning.len() >= 3, "levels played: {leaning:?}");
     assert!(leaning.keys().all(|&(_, b)| b), "{leaning:?}");
     let alone = run(0.0);
+    assert!(alone.len() >= 3, "levels played: {alone:?}");
     assert!(alone.keys().all(|&(_, b)| !b), "{alone:?}");
 }
 

@@ -91,7 +91,7 @@ impl TeamPolicy {
                         );
                         // `learning.level_backoff` reads each level's means over its rows.
                         if learning.level_backoff > 0.0 {
-                            t.with_level_means(LEVELS)
+                            t.with_level_means(LEVELS, learning.level_backoff)
                         } else {
                             t
                         }
@@ -381,7 +381,7 @@ mod tests {
             ..learn()
         };
         let mut p = TeamPolicy::new(TeamKind::Aspl, 3, enc.states(), &learning).unwrap();
-        assert!(p.tables.iter().all(QTable::has_level_means));
+        assert!(p.tables.iter().all(|t| t.level_backoff() == Some(10.0)));
         p.tables[1].update(17, 3, 0.625, 1.0);
         p.tables[1].update(25, 3, -0.25, 1.0);
         p.tables[1].refresh_means();
@@ -396,7 +396,7 @@ mod tests {
             ..learning.clone()
         };
         let plain = TeamPolicy::from_json(&p.to_json(&enc), TeamKind::Aspl, 3, &enc, &plain);
-        assert!(!plain.unwrap().tables[1].has_level_means());
+        assert_eq!(plain.unwrap().tables[1].level_backoff(), None);
     }
 
     #[test]

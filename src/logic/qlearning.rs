@@ -220,6 +220,8 @@ pub struct QTable {
 #[derive(Clone, Debug, PartialEq)]
 pub struct LevelMeans {
     groups: usize,
+    /// k, the pseudo-trials of `learning.level_backoff` (> 0).
+    k: f32,
     /// Σ n over the group's rows, by `group · width + action`.
     n: Vec<u64>,
     /// Σ n·Q / Σ n, or 0 where Σ n = 0.
@@ -241,11 +243,12 @@ impl QTable {
     }
 
     /// This table, keeping the per-group means of [`LevelMeans`] over `groups` groups of rows
-    /// (`row % groups`).
-    pub fn with_level_means(mut self, groups: usize) -> QTable {
+    /// (`row % groups`), read with `k` pseudo-trials ([`greedy_backed_off`]).
+    pub fn with_level_means(mut self, groups: usize, k: f32) -> QTable {
         let cells = groups.max(1) * self.width;
         self.means = Some(LevelMeans {
             groups: groups.max(1),
+            k,
             n: vec![0; cells],
             mean: vec![0.0; cells],
             dirty: vec![true; cells],
@@ -254,9 +257,10 @@ impl QTable {
         self
     }
 
-    /// Whether the table keeps per-group means.
-    pub fn has_level_means(&self) -> bool {
-        self.means.is_some()
+    /// The k of a table that keeps per-group means (`learning.level_backoff` when the
+    /// table was made); `None` for a table whose rows stand alone.
+    pub fn level_backoff(&self) -> Option<f32> {
+        self.means.as_ref().map(|m| m.k)
     }
 
     /// The mean of action `a` over the tried entries of row `r`'s group and how many trials
@@ -550,17 +554,26 @@ pub fn greedy_tried(
     // than their own uncertainty.
     let score = |i: usize| {
         if Some(i) == default {
-            q[i]
+            Some(q[i])
+        } else if counts[i] > 0 {
+            Some(q[i] - pessimism / (counts[i] as f32).sqrt())
         } else {
-            q[i] - pessimism / (counts[i].max(1) as f32).sqrt()
+            None
         }
     };
-    let mut best = default.map(|d| (d, score(d)));
-    for (i, &n) in counts.iter().enumerate().take(q.len()) {
-        if n == 0 || Some(i) == default {
-            continue;
-        }
-        let s = score(i);
+    argmax_after_default(q.len(), default, score)
+}
+
+/// The action with the highest `score` (`None`: it does not compete), ties to the lowest
+/// index, with `default` (whose score must be `Some`) ranked first so that it wins ties.
+fn argmax_after_default(
+    width: usize,
+    default: Option<usize>,
+    score: impl Fn(usize) -> Option<f32>,
+) -> Option<usize> {
+    let mut best = default.and_then(|d| score(d).map(|s| (d, s)));
+    for i in (0..width).filter(|&i| Some(i) != default) {
+        let Some(s) = score(i) else { continue };
         if best.is_none_or(|(_, b)| s.total_cmp(&b).is_gt()) {
             best = Some((i, s));
         }
@@ -568,14 +581,15 @@ pub fn greedy_tried(
     best.map(|(i, _)| i)
 }
 
-/// Row `r`'s values leaning on its level's experience with `k` pseudo-trials
+/// Row `r`'s values leaning on its level's experience with the table's k pseudo-trials
 /// (`learning.level_backoff`), into `out`: an action tried n times in the row and at all at
 /// its level becomes `w·Q + (1 − w)·Q̄` with `w = n / (n + k)`; an action never tried at its
-/// level keeps the row's own value (the neutral prior, or 0). Needs `k > 0` and a table with
-/// [`LevelMeans`].
-pub fn backed_off_values(table: &QTable, r: usize, k: f32, out: &mut Vec<f32>) {
+/// level keeps the row's own value (the neutral prior, or 0). Without [`LevelMeans`], the
+/// row as it is.
+pub fn backed_off_values(table: &QTable, r: usize, out: &mut Vec<f32>) {
     out.clear();
     let (q, c) = (table.row(r), table.counts(r));
+    let k = table.level_backoff().unwrap_or(0.0);
     out.extend((0..q.len()).map(|a| match table.level_mean(r, a) {
         Some((mean, _)) => {
             let w = c[a] as f32 / (c[a] as f32 + k);
@@ -591,18 +605,17 @@ pub fn backed_off_values(table: &QTable, r: usize, k: f32, out: &mut Vec<f32>) {
 /// little plays what the level as a whole found best, trusted as far as the level's own
 /// trials allow, and the row's own estimate takes over as its trials pass k. The default
 /// (neutral) action is not discounted and wins ties; actions tried neither in the row nor at
-/// the level do not compete. With `k ≤ 0` or no means this is [`greedy_tried`].
+/// the level do not compete. A table without [`LevelMeans`] gets [`greedy_tried`].
 pub fn greedy_backed_off(
     table: &QTable,
     r: usize,
-    k: f32,
     default: Option<usize>,
     pessimism: f32,
 ) -> Option<usize> {
     let (q, c) = (table.row(r), table.counts(r));
-    if k <= 0.0 || !table.has_level_means() {
+    let Some(k) = table.level_backoff() else {
         return greedy_tried(q, c, default, pessimism);
-    }
+    };
     let own = |a: usize, value: f32, n: u64| {
         if Some(a) == default {
             value
@@ -618,17 +631,7 @@ pub fn greedy_backed_off(
         None if c[a] > 0 || Some(a) == default => Some(own(a, q[a], u64::from(c[a]))),
         None => None,
     };
-    let mut best = default.and_then(|d| score(d).map(|s| (d, s)));
-    for a in 0..q.len() {
-        if Some(a) == default {
-            continue;
-        }
-        let Some(s) = score(a) else { continue };
-        if best.is_none_or(|(_, b)| s.total_cmp(&b).is_gt()) {
-            best = Some((a, s));
-        }
-    }
-    best.map(|(a, _)| a)
+    argmax_after_default(q.len(), default, score)
 }
 
 #[cfg(test)]
@@ -853,7 +856,7 @@ mod tests {
 
     /// A table of 4 levels (`row % 4`) and 3 actions with level means.
     fn level_table() -> QTable {
-        QTable::new(4 * 6, 3).with_level_means(4)
+        QTable::new(4 * 6, 3).with_level_means(4, 10.0)
     }
 
     #[test]
@@ -895,23 +898,27 @@ mod tests {
         // Row 13 has never been tried: alone it keeps the default; leaning on its level it
         // plays action 2.
         assert_eq!(greedy_tried(t.row(13), t.counts(13), Some(0), 2.0), Some(0));
-        assert_eq!(greedy_backed_off(&t, 13, 10.0, Some(0), 2.0), Some(2));
-        assert_eq!(greedy_backed_off(&t, 13, 0.0, Some(0), 2.0), Some(0));
+        assert_eq!(greedy_backed_off(&t, 13, Some(0), 2.0), Some(2));
+        let alone = QTable {
+            means: None,
+            ..t.clone()
+        };
+        assert_eq!(greedy_backed_off(&alone, 13, Some(0), 2.0), Some(0));
         // Row 13's own evidence, once it outweighs k, takes over: 200 trials of action 2 at
         // -0.5 there.
         for _ in 0..200 {
             t.update(13, 2, -0.5, 0.01);
         }
         t.refresh_means();
-        assert_eq!(greedy_backed_off(&t, 13, 10.0, Some(0), 2.0), Some(0));
+        assert_eq!(greedy_backed_off(&t, 13, Some(0), 2.0), Some(0));
         // Another level (row 14, level 2) has nothing to lean on: the default.
-        assert_eq!(greedy_backed_off(&t, 14, 10.0, Some(0), 2.0), Some(0));
-        assert_eq!(greedy_backed_off(&t, 14, 10.0, None, 2.0), None);
+        assert_eq!(greedy_backed_off(&t, 14, Some(0), 2.0), Some(0));
+        assert_eq!(greedy_backed_off(&t, 14, None, 2.0), None);
     }
 
     #[test]
     fn backed_off_values_blend_the_row_with_its_level() {
-        let mut t = level_table();
+        let mut t = QTable::new(4 * 6, 3).with_level_means(4, 1.0);
         t.update(1, 1, 1.0, 1.0);
         t.update(5, 1, 0.0, 1.0);
         t.update(5, 1, 0.0, 1.0);
@@ -919,13 +926,13 @@ mod tests {
         t.refresh_means();
         // Level mean of action 1: (1·1 + 3·0) / 4 = 0.25.
         let mut out = Vec::new();
-        backed_off_values(&t, 1, 1.0, &mut out);
+        backed_off_values(&t, 1, &mut out);
         // Row 1: n = 1, w = 1/2: 0.5·1 + 0.5·0.25.
         assert!(close(out[1], 0.625), "{out:?}");
         // Untried at the level: the row's own value.
         assert_eq!((out[0], out[2]), (0.0, 0.0));
         // An untried row of the level: the level's mean.
-        backed_off_values(&t, 9, 1.0, &mut out);
+        backed_off_values(&t, 9, &mut out);
         assert!(close(out[1], 0.25), "{out:?}");
     }
 }

@@ -15,7 +15,7 @@ use crate::logic::field::potentials;
 use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
     AsplTable, History, HistoryEntry, QTable, backed_off_values, beta_at, boltzmann_sample,
-    greedy_backed_off, greedy_tried,
+    greedy_backed_off,
 };
 use rand::rngs::ChaCha8Rng;
 
@@ -34,9 +34,9 @@ pub(super) fn plugin(app: &mut App) {
 /// in its history (entry `(row, u, v(row))`, equation 3); otherwise the greedy choice among
 /// tried actions, or `None` when the row offers nothing (the caller's fallback applies).
 ///
-/// With `backoff` > 0 (`learning.level_backoff`) and a table that keeps its levels' means,
-/// both choices read the row leaning on its level ([`backed_off_values`],
-/// [`greedy_backed_off`]); the history's v is the row's own max either way.
+/// A table made with `learning.level_backoff` (it keeps its levels' means) has both choices
+/// read the row leaning on its level ([`backed_off_values`], [`greedy_backed_off`]); the
+/// history's v is the row's own max either way.
 fn choose_in_row(
     table: &QTable,
     row: usize,
@@ -44,19 +44,13 @@ fn choose_in_row(
     record_greedy: bool,
     beta: f32,
     pessimism: f32,
-    backoff: f32,
     default: Option<usize>,
     rng: &mut ChaCha8Rng,
     scratch: &mut Scratch,
     history: &mut History,
 ) -> Option<usize> {
-    let backed_off = backoff > 0.0 && table.has_level_means();
     if !learning {
-        let a = if backed_off {
-            greedy_backed_off(table, row, backoff, default, pessimism)
-        } else {
-            greedy_tried(table.row(row), table.counts(row), default, pessimism)
-        };
+        let a = greedy_backed_off(table, row, default, pessimism);
         if record_greedy && let Some(u) = a {
             history.push(HistoryEntry {
                 row: row as u32,
@@ -66,8 +60,8 @@ fn choose_in_row(
         }
         return a;
     }
-    let u = if backed_off {
-        backed_off_values(table, row, backoff, &mut scratch.values);
+    let u = if table.level_backoff().is_some() {
+        backed_off_values(table, row, &mut scratch.values);
         boltzmann_sample(
             &scratch.values,
             beta,
@@ -147,7 +141,6 @@ fn choose_actions(
         control.total_games,
     );
     let pessimism = config.learning.greedy_pessimism;
-    let backoff = config.learning.level_backoff;
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     let neutral = config.learning.neutral_by_level();
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng, external) in
@@ -214,7 +207,6 @@ fn choose_actions(
                     all_histories && control.learning[team],
                     beta,
                     pessimism,
-                    backoff,
                     Some(n),
                     &mut rng.0,
                     &mut scratch,
@@ -234,7 +226,6 @@ fn choose_actions(
                     false,
                     beta,
                     pessimism,
-                    0.0,
                     None,
                     &mut rng.0,
                     &mut scratch,
