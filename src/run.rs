@@ -406,10 +406,11 @@ fn play(
             }
             let t0 = Instant::now();
             bar.set_message(format!("evaluating the tables of game {done}"));
+            let games = opts.eval.games_at(done, opts.games);
             for (team, p) in session.policies().pairs() {
                 let Some(p) = p else { continue };
                 for &opponent in &opts.eval.opponents {
-                    rows.push(evaluate(c, team, p, opponent, done, &opts.eval)?);
+                    rows.push(evaluate(c, team, p, opponent, done, games, &opts.eval)?);
                 }
             }
             Ok(t0.elapsed().as_secs_f64())
@@ -541,14 +542,17 @@ fn checkpoints_on(opts: &RunOptions) -> bool {
     opts.learn && !opts.eval.checkpoints(opts.games).is_empty()
 }
 
-/// Plays `e.games` frozen, greedy games of `policy` (on `team`'s side of `config`) against
-/// the reference `opponent`, on the evaluation seed, and sums them into an [`EvalRow`].
+/// Plays `games` frozen, greedy games of `policy` (on `team`'s side of `config`) against
+/// the reference `opponent`, on the evaluation seed and cycles of `e`, and sums them into an
+/// [`EvalRow`]. The games are the same sequence at every checkpoint, so a checkpoint with
+/// more games plays the others' first.
 pub fn evaluate(
     config: &SimConfig,
     team: Team,
     policy: &TeamPolicy,
     opponent: TeamKind,
     games_trained: u32,
+    games: u32,
     e: &EvalOptions,
 ) -> Result<EvalRow, RunError> {
     let mut c = config.clone();
@@ -563,7 +567,7 @@ pub fn evaluate(
     let mut own = TeamStats::default();
     let mut against = 0;
     let mut cycles = 0;
-    for _ in 0..e.games {
+    for _ in 0..games {
         let r = session.play_game();
         own.add(&r.stats.teams[team]);
         against += r.stats.teams[team.opponent()].goals;
@@ -574,11 +578,11 @@ pub fn evaluate(
         team,
         kind: config.team(team).kind,
         opponent,
-        games: e.games,
+        games,
         cycles,
         goals_for: own.goals,
         goals_against: against,
-        goal_diff_per_game: (f64::from(own.goals) - f64::from(against)) / f64::from(e.games.max(1)),
+        goal_diff_per_game: (f64::from(own.goals) - f64::from(against)) / f64::from(games.max(1)),
         shots: own.shots,
         shots_scored: own.shots_scored,
         passes: own.passes,

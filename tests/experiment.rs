@@ -567,7 +567,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         "1 v 1: ASPL's training curve does not fall",
         "## Learning gain (frozen checkpoint evaluation)",
         "![5 v 5: frozen goal difference](plots/gain-size-05.png)",
-        "(the checkpoint after 2 games, 2 games of 100 cycles each) against the common opponent untrained Q + ASPL",
+        "(the checkpoint after 2 games, 2 games of 100 cycles in all) against the common opponent untrained Q + ASPL",
         "| collisions per minute |",
         "## Arms",
         "| `fast` |",
@@ -608,6 +608,72 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         e.contains("fast/size-05-seed-1/eval.csv") && e.contains("after 2 games"),
         "{e}"
     );
+}
+
+#[test]
+fn the_ends_of_training_are_evaluated_with_their_own_game_count() {
+    use aspl_soccer::logic::team::{PerTeam, Team};
+    use aspl_soccer::run::{Resume, RunOptions, RunResult, simulate};
+    let dir = tempfile::tempdir().unwrap();
+    let config = SimConfig::matchup(1, TeamKind::Aspl, TeamKind::Q, 150, 5);
+    let run = |games, ends_games| -> RunResult {
+        simulate(&RunOptions {
+            config: config.clone(),
+            games: 3,
+            block: 1,
+            out: dir.path().join("run"),
+            force: false,
+            load: PerTeam::new(None, None),
+            learn: true,
+            progress: false,
+            eval: EvalOptions {
+                every: 1,
+                games,
+                ends_games,
+                cycles: 80,
+                ..EvalOptions::default()
+            },
+            checkpoint_every: 0,
+            resume: Resume::No,
+            record: Default::default(),
+        })
+        .unwrap()
+    };
+    let plain = run(2, 0);
+    let ends = run(2, 6);
+    let six = run(6, 0);
+    // Evaluation never touches training: the same games, the same tables.
+    assert_eq!(ends.curve, plain.curve);
+    assert_eq!(ends.policies, plain.policies);
+    let at = |r: &RunResult, g: u32| -> Vec<aspl_soccer::run::EvalRow> {
+        r.eval
+            .iter()
+            .filter(|e| e.games_trained == g)
+            .cloned()
+            .collect()
+    };
+    // Checkpoints 0, 1, 2 and 3: both teams against scripted and untrained ASPL at each.
+    assert_eq!(ends.eval.len(), 4 * 2 * 2);
+    for g in [1, 2] {
+        assert_eq!(at(&ends, g), at(&plain, g), "checkpoint {g}");
+        assert!(at(&ends, g).iter().all(|e| e.games == 2));
+    }
+    // Game 0 and the end play six games, the same six as a run evaluating six everywhere.
+    for g in [0, 3] {
+        assert_eq!(at(&ends, g), at(&six, g), "checkpoint {g}");
+        assert!(
+            at(&ends, g)
+                .iter()
+                .all(|e| e.games == 6 && e.cycles == 6 * 80)
+        );
+        assert_ne!(at(&ends, g), at(&plain, g), "checkpoint {g}");
+    }
+    assert!(ends.eval.iter().any(|e| e.team == Team::Yellow));
+    // The summary names the count; a run without it serializes as before (no new field).
+    let json = serde_json::to_string(&ends.summary.eval).unwrap();
+    assert!(json.contains("\"ends_games\":6"), "{json}");
+    let json = serde_json::to_string(&plain.summary.eval).unwrap();
+    assert!(!json.contains("ends_games"), "{json}");
 }
 
 #[test]
@@ -824,6 +890,10 @@ fn bad_input_is_refused_clearly() {
         );
     };
     fails(tiny("a", &["--shard", "0/2"]), &["--shard", "0/2"]);
+    fails(
+        tiny("a", &["--eval-ends-games", "0"]),
+        &["--eval-ends-games"],
+    );
     fails(tiny("a", &["--shard", "3/2"]), &["--shard", "3/2"]);
     fails(tiny("a", &["--team-sizes", "12"]), &["team size 12"]);
     fails(tiny("a", &["--team-sizes", "3,3"]), &["twice"]);

@@ -28,6 +28,7 @@ fn frozen_before_after(
         eval: EvalOptions {
             every: games,
             games: 40,
+            ends_games: 0,
             cycles: eval_cycles,
             seed: 99,
             opponents: opponents.to_vec(),

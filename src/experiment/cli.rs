@@ -81,6 +81,12 @@ pub struct EvalArgs {
     /// Frozen greedy games per checkpoint and reference opponent.
     #[arg(long, value_name = "M", default_value_t = 20)]
     pub eval_games: u32,
+    /// Frozen games per reference opponent at game 0 and at the end of training, the two
+    /// checkpoints the learning gain is read from (default: --eval-games). A gain from 20
+    /// games a side is mostly evaluation noise; 200 tell it apart (README, "Measuring
+    /// learning").
+    #[arg(long, value_name = "M", value_parser = clap::value_parser!(u32).range(1..))]
+    pub eval_ends_games: Option<u32>,
     /// Decision cycles per evaluation game.
     #[arg(long, value_name = "C", default_value_t = 600)]
     pub eval_cycles: u32,
@@ -98,6 +104,12 @@ impl EvalArgs {
         EvalOptions {
             every: self.eval_every,
             games: self.eval_games,
+            // The same count as the other checkpoints is the default, stored as 0, so that
+            // such a run is the same run as one made without the flag (--reuse, --resume).
+            ends_games: self
+                .eval_ends_games
+                .filter(|&m| m != self.eval_games)
+                .unwrap_or(0),
             cycles: self.eval_cycles,
             seed: self.eval_seed,
             opponents: self.eval_opponents.clone(),

@@ -108,6 +108,12 @@ pub struct EvalOptions {
     pub every: u32,
     /// Games per checkpoint and opponent.
     pub games: u32,
+    /// Games per opponent at the two checkpoints a learning gain is read from, game 0 and
+    /// the end of training; 0: `games`, as at every other checkpoint. The gain is the
+    /// difference of two such measures, so these two decide how far it can be told from
+    /// noise (README, "Measuring learning").
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub ends_games: u32,
     /// Decision cycles per evaluation game.
     pub cycles: u32,
     /// Seed of the evaluation games: kept apart from training seeds, and the same at every
@@ -123,6 +129,7 @@ impl Default for EvalOptions {
         EvalOptions {
             every: 100,
             games: 20,
+            ends_games: 0,
             cycles: 600,
             seed: DEFAULT_EVAL_SEED,
             opponents: vec![TeamKind::Scripted, TeamKind::Aspl],
@@ -139,6 +146,16 @@ impl EvalOptions {
         }
     }
 
+    /// Games per opponent at `checkpoint` of a run of `total` games: `ends_games` (if set)
+    /// at game 0 and at the end, `games` at the others.
+    pub fn games_at(&self, checkpoint: u32, total: u32) -> u32 {
+        if self.ends_games > 0 && (checkpoint == 0 || checkpoint == total) {
+            self.ends_games
+        } else {
+            self.games
+        }
+    }
+
     /// The checkpoints of a run of `games` games: 0, every `every` games, and the end.
     pub fn checkpoints(&self, games: u32) -> Vec<u32> {
         if self.every == 0 || self.games == 0 || self.opponents.is_empty() {
@@ -150,6 +167,10 @@ impl EvalOptions {
         }
         at
     }
+}
+
+fn is_zero(n: &u32) -> bool {
+    *n == 0
 }
 
 /// The default seed of evaluation games, far from the small training seeds.

@@ -284,9 +284,14 @@ pub fn gain_plot(r: &Report, arm: usize, n: usize) -> Result<plot::Rendered, Exp
     plot::signed_bands(
         &format!(
             "{arm}{n} v {n}: frozen goal difference per game ({} games of {} cycles per \
-             checkpoint; mean of {seeds} seed{}{})",
+             checkpoint{}; mean of {seeds} seed{}{})",
             m.eval.games,
             m.eval.cycles,
+            if m.eval.ends_games > 0 {
+                format!(", {} at the ends", m.eval.ends_games)
+            } else {
+                String::new()
+            },
             if seeds == 1 { "" } else { "s" },
             if seeds > 1 { ", 95 % interval" } else { "" }
         ),

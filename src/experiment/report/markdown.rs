@@ -92,12 +92,20 @@ fn intro(s: &mut String, r: &Report) {
         let _ = writeln!(
             s,
             "Frozen checkpoint evaluation: at game 0, every {} games and the end of training, \
-             each learning team's tables were frozen and played {} greedy game{} of {} cycles \
-             against each reference opponent ({}), on the evaluation seed {}, the same at \
-             every checkpoint.\n",
+             each learning team's tables were frozen and played {} greedy game{}{} of {} \
+             cycles against each reference opponent ({}), on the evaluation seed {}, the same \
+             at every checkpoint.\n",
             e.every,
             e.games,
             plural(e.games),
+            if e.ends_games > 0 {
+                format!(
+                    " ({} at game 0 and at the end, the two the gain is read from)",
+                    e.ends_games
+                )
+            } else {
+                String::new()
+            },
             e.cycles,
             e.opponents
                 .iter()
@@ -281,6 +289,13 @@ fn table2_section(s: &mut String, r: &Report) {
             from_games,
             games_trained,
         } => {
+            let pooled: u32 = m
+                .eval
+                .checkpoints(m.games)
+                .into_iter()
+                .filter(|g| (from_games..=games_trained).contains(g))
+                .map(|g| m.eval.games_at(g, m.games))
+                .sum();
             let when = if from_games == games_trained {
                 format!("the checkpoint after {games_trained} games")
             } else {
@@ -289,11 +304,11 @@ fn table2_section(s: &mut String, r: &Report) {
             let _ = writeln!(
                 s,
                 "Measured on the frozen, greedy teams of the last quarter of training ({when}, \
-                 {} game{} of {} cycles each) against the common opponent {}, against which \
+                 {} game{} of {} cycles in all) against the common opponent {}, against which \
                  both algorithms make attempts (against scripted the frozen teams hardly shoot \
                  or pass); each run's counts pooled into one value: {definitions}.\n",
-                m.eval.games,
-                plural(m.eval.games),
+                pooled,
+                plural(pooled),
                 m.eval.cycles,
                 opponent_name(opponent),
             );

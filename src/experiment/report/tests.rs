@@ -100,7 +100,7 @@ fn eval_rows(m: &Manifest, s: RunSpec) -> Vec<EvalRow> {
                     team: s.team_of(alg),
                     kind: m.matchup[alg],
                     opponent: opp,
-                    games: 2,
+                    games: m.eval.games_at(at, m.games),
                     cycles: 600,
                     // goal_diff_per_game is what the report reads; the goals only match it.
                     goals_for: (2.0 * d.max(0.0)).round() as u32,
@@ -517,6 +517,29 @@ fn without_evaluation_the_report_falls_back_to_training() {
         md.contains("**Fallback:**") && !md.contains("## Learning gain"),
         "{md}"
     );
+}
+
+#[test]
+fn the_report_names_the_games_of_the_two_ends() {
+    let mut m = manifest(true, false);
+    let plain = compute_from(m.clone(), &runs(&m)).unwrap();
+    let md = markdown::markdown(&plain, &runs(&m), &Timing::default());
+    assert!(md.contains("played 2 greedy games of 300 cycles"), "{md}");
+    assert!(md.contains("(the checkpoint after 4 games, 2 games of 300 cycles in all)"));
+    m.eval.ends_games = 6;
+    let r = compute_from(m.clone(), &runs(&m)).unwrap();
+    let md = markdown::markdown(&r, &runs(&m), &Timing::default());
+    assert!(
+        md.contains(
+            "played 2 greedy games (6 at game 0 and at the end, the two the gain is read from) \
+             of 300 cycles"
+        ),
+        "{md}"
+    );
+    // Table 2 comes from the last checkpoint, the end: its 6 games.
+    assert!(md.contains("(the checkpoint after 4 games, 6 games of 300 cycles in all)"));
+    // The gain reads the rows' per-game figures, whatever their games.
+    assert_eq!(gain_csv(&r), gain_csv(&plain));
 }
 
 #[test]
