@@ -283,14 +283,19 @@ pub fn gain_plot(r: &Report, arm: usize, n: usize) -> Result<plot::Rendered, Exp
     };
     plot::signed_bands(
         &format!(
-            "{arm}{n} v {n}: frozen goal difference per game ({} games of {} cycles per \
-             checkpoint{}; mean of {seeds} seed{}{})",
-            m.eval.games,
-            m.eval.cycles,
+            "{arm}{n} v {n}: frozen goal difference per game ({}{seeds} seed{}{})",
+            // The title fits the plot's width: with the ends' own count the cycles are left
+            // to the report's text.
             if m.eval.ends_games > 0 {
-                format!(", {} at the ends", m.eval.ends_games)
+                format!(
+                    "{} games a checkpoint, {} at the ends; ",
+                    m.eval.games, m.eval.ends_games
+                )
             } else {
-                String::new()
+                format!(
+                    "{} games of {} cycles per checkpoint; mean of ",
+                    m.eval.games, m.eval.cycles
+                )
             },
             if seeds == 1 { "" } else { "s" },
             if seeds > 1 { ", 95 % interval" } else { "" }
