@@ -117,8 +117,10 @@ pub struct TeamConfig {
     pub external: usize,
 }
 
-fn is_zero(n: &usize) -> bool {
-    *n == 0
+/// For `skip_serializing_if`: a field at its zero default is left out of the file, so files
+/// written before the field existed and files written after it without it are the same.
+pub(crate) fn is_zero<T: Default + PartialEq>(n: &T) -> bool {
+    *n == T::default()
 }
 
 /// Rules of the referee.

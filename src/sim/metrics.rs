@@ -112,7 +112,7 @@ pub struct EvalOptions {
     /// the end of training; 0: `games`, as at every other checkpoint. The gain is the
     /// difference of two such measures, so these two decide how far it can be told from
     /// noise (README, "Measuring learning").
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::logic::config::is_zero")]
     pub ends_games: u32,
     /// Decision cycles per evaluation game.
     pub cycles: u32,
@@ -167,10 +167,6 @@ impl EvalOptions {
         }
         at
     }
-}
-
-fn is_zero(n: &u32) -> bool {
-    *n == 0
 }
 
 /// The default seed of evaluation games, far from the small training seeds.
