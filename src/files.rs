@@ -106,20 +106,21 @@ pub enum LoadError {
     #[error(transparent)]
     File(#[from] FileError),
     /// The file is not a valid config.
-    #[error("config {}: {source}", path.display())]
+    #[error("config {}: {reason}", path.display())]
     Config {
         /// The file.
         path: PathBuf,
-        /// Why.
-        source: ConfigError,
+        /// Why (in the message, and not an error source too: a chain printed with `{:#}`
+        /// would say it twice).
+        reason: ConfigError,
     },
     /// The file does not hold a policy that fits the team.
-    #[error("cannot load {}: {source}", path.display())]
+    #[error("cannot load {}: {reason}", path.display())]
     Policy {
         /// The file (or the name it came under).
         path: PathBuf,
-        /// Why.
-        source: PolicyError,
+        /// Why (in the message only, as for `Config`).
+        reason: PolicyError,
     },
 }
 
@@ -128,9 +129,9 @@ pub enum LoadError {
 /// [`SimConfig::from_ron`]).
 pub fn load_config(path: &Path) -> Result<SimConfig, LoadError> {
     let text = read_text(path)?;
-    SimConfig::from_ron(&text).map_err(|source| LoadError::Config {
+    SimConfig::from_ron(&text).map_err(|reason| LoadError::Config {
         path: path.to_path_buf(),
-        source,
+        reason,
     })
 }
 
@@ -144,9 +145,9 @@ pub fn parse_policy(text: &str, config: &SimConfig, team: Team) -> Result<TeamPo
 /// The team kind a policy file (gzipped or not) was trained as (`aspl` or `q`).
 pub fn policy_kind(path: &Path) -> Result<TeamKind, LoadError> {
     let text = read_text(path)?;
-    let policy = |source| LoadError::Policy {
+    let policy = |reason| LoadError::Policy {
         path: path.to_path_buf(),
-        source,
+        reason,
     };
     let probe: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| policy(PolicyError::NotJson(e.to_string())))?;
@@ -161,8 +162,8 @@ pub fn policy_kind(path: &Path) -> Result<TeamKind, LoadError> {
 /// command line, the app and the browser.
 pub fn load_policy(path: &Path, config: &SimConfig, team: Team) -> Result<TeamPolicy, LoadError> {
     let text = read_text(path)?;
-    parse_policy(&text, config, team).map_err(|source| LoadError::Policy {
+    parse_policy(&text, config, team).map_err(|reason| LoadError::Policy {
         path: path.to_path_buf(),
-        source,
+        reason,
     })
 }

@@ -38,6 +38,17 @@ fn fails_with_env(args: &[&str], env: &[(&str, Option<&str>)], needles: &[&str])
     for n in needles {
         assert!(e.contains(n), "{args:?}: `{n}` not in: {e}");
     }
+    // The reason is said once: an error whose message holds its cause must not also
+    // report it as a source (`error: {e:#}` prints the chain).
+    if let Some(line) = e.lines().find(|l| l.starts_with("error: ")) {
+        for (at, _) in line.match_indices(": ") {
+            let tail = &line[at + 2..];
+            assert!(
+                tail.len() < 24 || line.matches(tail).count() == 1,
+                "{args:?}: said twice: {line}"
+            );
+        }
+    }
     o
 }
 
@@ -288,6 +299,10 @@ fn bad_configs_are_named() {
         ("(learning: (gamma: 1.5))", &["learning.gamma", "(0, 1)"]),
         ("(blue: (kind: wizard))", &["wizard"]),
         ("(learning: (alpha: 0.5)", &["invalid config"]),
+        (
+            "(learning: (row_baseline: Sometimes))",
+            &["Sometimes", "`Off`, `Trial`, or `Update`"],
+        ),
     ];
     for (i, (text, needles)) in cases.iter().enumerate() {
         let path = dir.path().join(format!("bad{i}.ron"));

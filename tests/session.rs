@@ -403,3 +403,54 @@ fn a_levels_neutral_action_is_what_untried_states_play() {
         "no goal in 300 cycles: the kick-off went untested"
     );
 }
+
+#[test]
+fn row_baselines_are_learned_beside_the_tables_and_kept_by_their_files() {
+    use aspl_soccer::logic::policy::TeamPolicy;
+    use aspl_soccer::logic::qlearning::RowBaseline;
+    let train = |baselines: RowBaseline| {
+        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+        c.learning.row_baseline = baselines;
+        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
+        s.play_game();
+        s.play_game();
+        (s.config().clone(), s.policies().clone())
+    };
+    let (c, trained) = train(RowBaseline::Trial);
+    let (_, plain) = train(RowBaseline::Off);
+    for team in Team::BOTH {
+        let p = trained[team].as_ref().unwrap();
+        assert!(p.has_baselines());
+        assert!(!plain[team].as_ref().unwrap().has_baselines());
+        // Every update moves one entry and its row's baseline: a row's N is its entries'
+        // updates, and some rows have them.
+        let t = &p.tables[0];
+        let mut rows = 0;
+        for r in 0..t.rows() {
+            let (_, n) = t.baseline(r);
+            let counts: u64 = t.counts(r).iter().map(|&c| u64::from(c)).sum();
+            assert_eq!(n, counts, "{team:?} row {r}");
+            rows += usize::from(n > 0);
+        }
+        assert!(rows > 5, "{team:?}: {rows} rows with updates");
+        // The file keeps them: the policy reads back the same, with a config that does not
+        // ask for them too.
+        let kind = c.team(team).kind;
+        let json = p.to_json(&c.state);
+        let mut without = c.learning.clone();
+        without.row_baseline = RowBaseline::Off;
+        for learning in [&c.learning, &without] {
+            let back = TeamPolicy::from_json(&json, kind, 3, &c.state, learning).unwrap();
+            assert_eq!(&back, p);
+        }
+    }
+    // Learning on advantages is another learner: the same games train other tables.
+    let differs = Team::BOTH.iter().any(|&team| {
+        let (a, b) = (
+            &trained[team].as_ref().unwrap().tables[0],
+            &plain[team].as_ref().unwrap().tables[0],
+        );
+        (0..a.rows()).any(|r| a.row(r) != b.row(r))
+    });
+    assert!(differs);
+}

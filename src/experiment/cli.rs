@@ -120,7 +120,7 @@ impl EvalArgs {
 /// Reads a config file, naming the file in any error.
 fn read_config(p: &std::path::Path) -> Result<SimConfig, ExperimentError> {
     crate::files::load_config(p).map_err(|e| match e {
-        crate::files::LoadError::Config { source, .. } => file_err(p, source),
+        crate::files::LoadError::Config { reason, .. } => file_err(p, reason),
         // The message names the file already.
         other => ExperimentError::Invalid(other.to_string()),
     })

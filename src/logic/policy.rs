@@ -11,7 +11,7 @@ use thiserror::Error;
 use super::aspl::{ALL_ACTIONS, LEVELS, Level, SUBSPACE};
 use super::config::TeamKind;
 use super::discretize::StateEncoding;
-use super::qlearning::{LearnConfig, QTable};
+use super::qlearning::{LearnConfig, QTable, RowBaseline};
 
 /// The `format` field of every policy file.
 pub const POLICY_FORMAT: &str = "aspl-soccer-policy";
@@ -101,6 +101,12 @@ impl TeamPolicy {
             TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],
             _ => return None,
         };
+        let tables = if learning.row_baseline.is_on() {
+            let mode = learning.row_baseline;
+            tables.into_iter().map(|t| t.with_baselines(mode)).collect()
+        } else {
+            tables
+        };
         Some(TeamPolicy {
             kind,
             tables,
@@ -108,6 +114,12 @@ impl TeamPolicy {
             states,
             games_trained: 0,
         })
+    }
+
+    /// Whether the team's tables keep row baselines (`learning.row_baseline`): their entries
+    /// are advantages over them.
+    pub fn has_baselines(&self) -> bool {
+        self.tables.first().is_some_and(QTable::has_baselines)
     }
 
     /// Whether the team's robots share one table.
@@ -166,6 +178,24 @@ impl TeamPolicy {
                         .collect()
                 })
                 .collect(),
+            row_baseline: self
+                .tables
+                .first()
+                .map_or(RowBaseline::Off, QTable::baseline_mode),
+            baselines: if self.has_baselines() {
+                self.tables
+                    .iter()
+                    .map(|t| {
+                        (0..t.rows())
+                            .map(|r| (r, t.baseline(r)))
+                            .filter(|&(_, (_, n))| n > 0)
+                            .map(|(r, (b, n))| (r as u32, b, n))
+                            .collect()
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            },
         };
         serde_json::to_string(&file).expect("a policy always serializes")
     }
@@ -239,6 +269,30 @@ impl TeamPolicy {
                 format!("{encoding:?}"),
             ));
         }
+        // A file with row baselines holds advantages, which mean something only beside them:
+        // its tables keep its baselines, moving as they did, whatever the config says. A file
+        // without them loaded where the config asks for them starts every baseline at 0, so
+        // its values are read as they are.
+        let learning = &LearnConfig {
+            row_baseline: if file.row_baseline.is_on() {
+                file.row_baseline
+            } else {
+                learning.row_baseline
+            },
+            ..learning.clone()
+        };
+        if !file.row_baseline.is_on() && !file.baselines.is_empty() {
+            return Err(PolicyError::Malformed(
+                "baselines are given but row_baseline is Off".into(),
+            ));
+        }
+        if file.row_baseline.is_on() && file.baselines.len() != file.tables.len() {
+            return Err(PolicyError::Malformed(format!(
+                "{} tables but baselines for {}",
+                file.tables.len(),
+                file.baselines.len()
+            )));
+        }
         let mut policy = TeamPolicy::new(kind, team_size, encoding.states(), learning)
             .ok_or_else(|| PolicyError::Malformed(format!("team kind {kind} has no policy")))?;
         let expected = (
@@ -286,6 +340,15 @@ impl TeamPolicy {
                 }
                 table.set_row(r, values, counts);
             }
+            for &(r, b, n) in file.baselines.get(ti).into_iter().flatten() {
+                if r as usize >= table.rows() || !b.is_finite() {
+                    return Err(PolicyError::Malformed(format!(
+                        "table {ti}: the baseline of row {r} ({b}) does not fit {} rows",
+                        table.rows()
+                    )));
+                }
+                table.set_baseline(r as usize, b, n);
+            }
             table.refresh_means();
         }
         policy.games_trained = file.games_trained;
@@ -311,6 +374,13 @@ struct PolicyFile {
     encoding: StateEncoding,
     /// Per table, the visited rows as `[row, [q...], [updates...]]`, ascending.
     tables: Vec<Vec<(u32, Vec<f32>, Vec<u32>)>>,
+    /// How the tables' row baselines move (`learning.row_baseline`; absent: `Off`). With
+    /// them, the values of `tables` are advantages over them.
+    #[serde(default, skip_serializing_if = "crate::logic::config::is_zero")]
+    row_baseline: RowBaseline,
+    /// With `row_baseline`, per table, the rows with updates as `[row, b, N]`, ascending.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    baselines: Vec<Vec<(u32, f32, u64)>>,
 }
 
 /// Why a policy file was refused.
@@ -397,6 +467,58 @@ mod tests {
         };
         let plain = TeamPolicy::from_json(&p.to_json(&enc), TeamKind::Aspl, 3, &enc, &plain);
         assert_eq!(plain.unwrap().tables[1].level_backoff(), None);
+    }
+
+    #[test]
+    fn row_baselines_survive_a_round_trip_and_go_with_the_file() {
+        let enc = StateEncoding::default();
+        let with = LearnConfig {
+            row_baseline: RowBaseline::Trial,
+            ..learn()
+        };
+        for (kind, size) in [(TeamKind::Aspl, 3), (TeamKind::Q, 5)] {
+            let mut p = TeamPolicy::new(kind, size, enc.states(), &with).unwrap();
+            assert!(p.has_baselines());
+            p.tables[0].update(17, 3, 0.625, 0.1);
+            p.tables[0].update(17, 4, 0.125, 0.1);
+            p.tables[0].update(40, 1, -0.5, 0.1);
+            p.tables[0].end_trial(0.1);
+            assert_eq!(p.tables[0].baseline(17), (0.375, 2));
+            let json = p.to_json(&enc);
+            assert!(json.contains("\"row_baseline\":\"Trial\""), "{json}");
+            let back = TeamPolicy::from_json(&json, kind, size, &enc, &with).unwrap();
+            assert_eq!(back, p);
+            // The file's values are advantages: they load with their baselines whatever
+            // the config says.
+            let back = TeamPolicy::from_json(&json, kind, size, &enc, &learn()).unwrap();
+            assert_eq!(back, p);
+            // A file without baselines, where the config asks for them: its values as they
+            // are, every baseline at 0.
+            let plain = trained(kind, size);
+            let json = plain.to_json(&enc);
+            assert!(!json.contains("baseline"), "{json}");
+            let back = TeamPolicy::from_json(&json, kind, size, &enc, &with).unwrap();
+            assert!(back.has_baselines());
+            assert_eq!(back.tables[0].row(17), plain.tables[0].row(17));
+            assert_eq!(back.tables[0].baseline(17), (0.0, 0));
+        }
+        // Baselines that do not fit are refused by name.
+        let mut p = TeamPolicy::new(TeamKind::Aspl, 3, enc.states(), &with).unwrap();
+        p.tables[0].update(17, 3, 0.625, 0.1);
+        p.tables[0].end_trial(0.1);
+        let json = p.to_json(&enc);
+        let bad = json.replace("[[[17,0.625,1]]]", "[[[99999999,0.625,1]]]");
+        assert_ne!(bad, json);
+        let e = TeamPolicy::from_json(&bad, TeamKind::Aspl, 3, &enc, &with).unwrap_err();
+        assert!(e.to_string().contains("baseline of row 99999999"), "{e}");
+        let bad = json.replace("\"row_baseline\":\"Trial\",", "");
+        assert_ne!(bad, json);
+        let e = TeamPolicy::from_json(&bad, TeamKind::Aspl, 3, &enc, &with).unwrap_err();
+        assert!(e.to_string().contains("row_baseline is Off"), "{e}");
+        // The mode goes with the file.
+        let update = json.replace("\"Trial\"", "\"Update\"");
+        let back = TeamPolicy::from_json(&update, TeamKind::Aspl, 3, &enc, &with).unwrap();
+        assert_eq!(back.tables[0].baseline_mode(), RowBaseline::Update);
     }
 
     #[test]

@@ -119,6 +119,45 @@ pub struct LearnConfig {
     /// (and its greedy score blends `Q − p/√n` with `Q̄ − p/√N` the same way, N the level's
     /// trials of it). 0 is the paper's reading: each row stands alone. See [`LevelMeans`].
     pub level_backoff: f32,
+    /// Whether each row learns a baseline beside its actions' values, and when it moves
+    /// ([`RowBaseline`]). Off is the paper's table.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub row_baseline: RowBaseline,
+}
+
+/// `learning.row_baseline`: each row learns a baseline b, the running average of every
+/// return its entries were moved towards (step `max(α, 1/N)`, N the row's updates), and each
+/// entry its action's return *minus the baseline*: an advantage A, so the row's value of an
+/// action is `b + A`. Every choice ranks the actions of one row, so it reads the A alone; v
+/// (equation 3) is `b + max A`.
+///
+/// Why: with a constant α an entry follows its last few hundred returns. While the team's
+/// form (and the co-learning opponent's) changes, an action played every trial is measured
+/// on today's games and one played rarely keeps the returns of older ones, so the two
+/// estimates differ by when they were measured as much as by what the actions do (ABLATIONS
+/// round 33). A return minus the row's contemporaneous baseline compares each action with
+/// what the row was getting at the same time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum RowBaseline {
+    /// No baseline: each entry is the average of its own returns (the paper's table).
+    #[default]
+    Off,
+    /// The baseline as the trial began: every update of a backup compares its return with
+    /// the b of the trials before, and b takes the trial's returns when the backup ends. A
+    /// row's first trial has nothing to compare with, and its entries learn 0.
+    Trial,
+    /// The baseline moves with every update, inside a backup too: an update compares its
+    /// return with b as the walk back through the history has left it (round 34's first arm).
+    /// The walk starts at the trial's end, so b has already taken the large returns of the
+    /// last decisions when it reaches the earlier ones of the same trial.
+    Update,
+}
+
+impl RowBaseline {
+    /// Whether rows keep a baseline at all.
+    pub fn is_on(self) -> bool {
+        self != RowBaseline::Off
+    }
 }
 
 impl Default for LearnConfig {
@@ -139,6 +178,7 @@ impl Default for LearnConfig {
             first_visit: false,
             neutral_actions: Vec::new(),
             level_backoff: 0.0,
+            row_baseline: RowBaseline::Off,
         }
     }
 }
@@ -207,6 +247,22 @@ pub struct QTable {
     counts: Vec<u32>,
     visited: Vec<bool>,
     means: Option<LevelMeans>,
+    baselines: Option<RowBaselines>,
+}
+
+/// Each row's baseline, kept beside a [`QTable`] for `learning.row_baseline` ([`RowBaseline`]):
+/// the table's entries then hold advantages over it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RowBaselines {
+    /// When b moves: `Trial` or `Update`.
+    mode: RowBaseline,
+    /// b, per row (0 until the row's first update).
+    value: Vec<f32>,
+    /// N, the row's updates.
+    n: Vec<u64>,
+    /// `Trial`: the (row, target) pairs of the backup in progress, in the order they came,
+    /// for b when it ends ([`QTable::end_trial`]).
+    pending: Vec<(u32, f32)>,
 }
 
 /// The count-weighted mean of each action over the tried entries of a group of rows (row `r`
@@ -239,6 +295,45 @@ impl QTable {
             counts: vec![0; rows * width],
             visited: vec![false; rows],
             means: None,
+            baselines: None,
+        }
+    }
+
+    /// This table, keeping a baseline per row that moves as `mode` says ([`RowBaselines`],
+    /// `learning.row_baseline`), every row's at 0 with no updates; `Off` keeps none.
+    pub fn with_baselines(mut self, mode: RowBaseline) -> QTable {
+        let rows = self.rows();
+        self.baselines = mode.is_on().then(|| RowBaselines {
+            mode,
+            value: vec![0.0; rows],
+            n: vec![0; rows],
+            pending: Vec::new(),
+        });
+        self
+    }
+
+    /// How the table's row baselines move; `Off` for a table without them.
+    pub fn baseline_mode(&self) -> RowBaseline {
+        self.baselines.as_ref().map_or(RowBaseline::Off, |b| b.mode)
+    }
+
+    /// Whether the table keeps row baselines (its entries are advantages).
+    pub fn has_baselines(&self) -> bool {
+        self.baselines.is_some()
+    }
+
+    /// Row `r`'s baseline b and its updates N; `(0, 0)` for a table without baselines.
+    pub fn baseline(&self, r: usize) -> (f32, u64) {
+        self.baselines
+            .as_ref()
+            .map_or((0.0, 0), |b| (b.value[r], b.n[r]))
+    }
+
+    /// Sets row `r`'s baseline (loading a policy); ignored by a table without baselines.
+    pub fn set_baseline(&mut self, r: usize, value: f32, n: u64) {
+        if let Some(b) = self.baselines.as_mut() {
+            b.value[r] = value;
+            b.n[r] = n;
         }
     }
 
@@ -357,23 +452,65 @@ impl QTable {
         }
     }
 
-    /// `v(i) = max_k Q(i, u_k)` over row `r`.
+    /// `v(i) = max_k Q(i, u_k)` over row `r` (with row baselines, `b + max_k A`).
     pub fn max(&self, r: usize) -> f32 {
-        self.row(r)
+        let max = self
+            .row(r)
             .iter()
             .copied()
-            .fold(f32::NEG_INFINITY, f32::max)
+            .fold(f32::NEG_INFINITY, f32::max);
+        match &self.baselines {
+            Some(b) => b.value[r] + max,
+            None => max,
+        }
     }
 
-    /// Moves `Q(r, a)` towards `target` by `max(α, 1/n)` and marks the row visited.
+    /// Moves `Q(r, a)` towards `target` by `max(α, 1/n)` and marks the row visited. With row
+    /// baselines the entry moves towards `target − b(r)` instead, and b towards `target` by
+    /// `max(α, 1/N)`: at once (`Update`), or when the trial's backup ends (`Trial`,
+    /// [`QTable::end_trial`]).
     pub fn update(&mut self, r: usize, a: usize, target: f32, alpha: f32) {
         let i = r * self.width + a;
         self.counts[i] = self.counts[i].saturating_add(1);
         let step = alpha.max(1.0 / self.counts[i] as f32);
+        let relative = match self.baselines.as_mut() {
+            Some(b) if b.mode == RowBaseline::Trial => {
+                b.pending.push((r as u32, target));
+                // A row no earlier trial reached has nothing to compare with.
+                if b.n[r] == 0 {
+                    0.0
+                } else {
+                    target - b.value[r]
+                }
+            }
+            Some(b) => {
+                // A row's first return is its baseline: the entry it updates learns 0, not
+                // that return against a baseline that has seen nothing.
+                let before = if b.n[r] == 0 { target } else { b.value[r] };
+                b.n[r] = b.n[r].saturating_add(1);
+                b.value[r] = before + alpha.max(1.0 / b.n[r] as f32) * (target - before);
+                target - before
+            }
+            None => target,
+        };
         let q = &mut self.values[i];
-        *q += step * (target - *q);
+        *q += step * (relative - *q);
         self.visited[r] = true;
         self.touch(r, a);
+    }
+
+    /// Ends a trial's backup: `Trial` baselines take its returns, in the order they came
+    /// (each with the step `max(α, 1/N)`). A no-op for other tables.
+    pub fn end_trial(&mut self, alpha: f32) {
+        let Some(b) = self.baselines.as_mut() else {
+            return;
+        };
+        for (r, target) in std::mem::take(&mut b.pending) {
+            let r = r as usize;
+            b.n[r] = b.n[r].saturating_add(1);
+            let before = if b.n[r] == 1 { target } else { b.value[r] };
+            b.value[r] = before + alpha.max(1.0 / b.n[r] as f32) * (target - before);
+        }
     }
 
     /// Visited rows in ascending order, with their values.
@@ -488,6 +625,7 @@ pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnCon
             e.v
         };
     }
+    table.end_trial(alpha);
     table.refresh_means();
 }
 
@@ -833,6 +971,90 @@ mod tests {
     fn greedy_ties_go_to_the_lowest_index() {
         assert_eq!(greedy_tried(&[0.0, 0.0, 0.0], &[1; 3], None, 0.0), Some(0));
         assert_eq!(greedy_tried(&[-1.0, 2.0, 2.0], &[1; 3], None, 0.0), Some(1));
+    }
+
+    #[test]
+    fn update_baselines_move_with_every_update() {
+        let mut t = QTable::new(2, 5).with_baselines(RowBaseline::Update);
+        assert_eq!(t.baseline(0), (0.0, 0));
+        // The row's first return is its baseline, and its entry learns 0.
+        t.update(0, 1, 0.5, 0.1);
+        assert_eq!(t.baseline(0), (0.5, 1));
+        assert_eq!(t.row(0)[1], 0.0);
+        // The second: b moves by 1/2 towards 0.3, the entry holds 0.3 − 0.5.
+        t.update(0, 2, 0.3, 0.1);
+        assert!(close(t.baseline(0).0, 0.4), "{:?}", t.baseline(0));
+        assert!(close(t.row(0)[2], -0.2), "{}", t.row(0)[2]);
+        // v = b + max A (untried entries sit at 0: the row's baseline).
+        assert!(close(t.max(0), 0.4));
+        assert_eq!(t.baseline(1), (0.0, 0));
+        assert_eq!(t.max(1), 0.0);
+        t.end_trial(0.1);
+        assert!(close(t.baseline(0).0, 0.4));
+    }
+
+    #[test]
+    fn trial_baselines_compare_a_trial_with_the_trials_before() {
+        let mut t = QTable::new(1, 5).with_baselines(RowBaseline::Trial);
+        // The row's first trial has nothing to compare with: its entries learn 0, and b
+        // takes its returns when it ends (1/1, then 1/2: the mean).
+        t.update(0, 1, 0.5, 0.1);
+        t.update(0, 2, 0.3, 0.1);
+        assert_eq!(t.baseline(0), (0.0, 0));
+        assert_eq!((t.row(0)[1], t.row(0)[2]), (0.0, 0.0));
+        t.end_trial(0.1);
+        assert!(close(t.baseline(0).0, 0.4), "{:?}", t.baseline(0));
+        assert_eq!(t.baseline(0).1, 2);
+        // Every update of the next trial compares with that 0.4, whatever came before it in
+        // the same trial.
+        t.update(0, 3, 0.9, 0.1);
+        t.update(0, 4, 0.1, 0.1);
+        assert!(
+            close(t.row(0)[3], 0.5) && close(t.row(0)[4], -0.3),
+            "{:?}",
+            t.row(0)
+        );
+        assert!(close(t.max(0), 0.9));
+        t.end_trial(0.1);
+        // b: 0.4 → (1/3) towards 0.9 → 0.5667, then (1/4) towards 0.1 → 0.45.
+        assert!(close(t.baseline(0).0, 0.45), "{:?}", t.baseline(0));
+        // A backup ends its trial.
+        let mut h = History::new(10);
+        h.push(HistoryEntry {
+            row: 0,
+            action: 1,
+            v: 0.0,
+        });
+        backup(&mut t, &h, 1.0, &cfg(0.1, 0.9, 0.9, false));
+        assert_eq!(t.baseline(0).1, 5);
+        // Its second update (step 1/2) towards 1.0 − 0.45.
+        assert!(close(t.row(0)[1], 0.275), "{:?}", t.row(0));
+    }
+
+    #[test]
+    fn with_row_baselines_a_rarely_played_action_is_not_ranked_by_when_it_was_measured() {
+        // Two actions worth the same in a row whose returns rise over time (the team's form):
+        // action 0 is played every trial, action 1 every tenth. A plain entry follows its own
+        // last returns, so the rare one lags behind; an advantage over the row's running
+        // return does not.
+        let run = |mode: RowBaseline| {
+            let mut t = QTable::new(1, 2).with_baselines(mode);
+            for trial in 0..5000 {
+                let form = trial as f32 * 1e-4;
+                t.update(0, 0, form, 0.02);
+                if trial % 10 == 0 {
+                    t.update(0, 1, form, 0.02);
+                }
+                t.end_trial(0.02);
+            }
+            t.row(0)[0] - t.row(0)[1]
+        };
+        let plain = run(RowBaseline::Off);
+        assert!(plain > 0.03, "{plain}");
+        for mode in [RowBaseline::Trial, RowBaseline::Update] {
+            let relative = run(mode);
+            assert!(relative.abs() < 0.005, "{mode:?}: {relative}");
+        }
     }
 
     #[test]

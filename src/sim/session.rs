@@ -679,7 +679,9 @@ impl Session {
                 boltzmann_probs(values, beta, &mut p);
                 let slice =
                     |v: &[f32]| -> [f32; SUBSPACE] { std::array::from_fn(|i| v[at.offset + i]) };
-                q_vals = Some(slice(values));
+                // With row baselines the entries are advantages: the value is b + A.
+                let (b, _) = table.baseline(at.row);
+                q_vals = Some(slice(values).map(|a| b + a));
                 probs = Some(slice(&p));
                 let c = table.counts(at.row);
                 counts = Some(std::array::from_fn(|i| c[at.offset + i]));
