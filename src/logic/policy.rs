@@ -271,8 +271,15 @@ impl TeamPolicy {
         }
         // A file with row baselines holds advantages, which mean something only beside them:
         // its tables keep its baselines, moving as they did, whatever the config says. A file
-        // without them loaded where the config asks for them starts every baseline at 0, so
-        // its values are read as they are.
+        // without them holds plain averages, which would mix with advantages in one row as
+        // soon as it learned: it is refused where the config asks for baselines.
+        if !file.row_baseline.is_on() && learning.row_baseline.is_on() {
+            return Err(mismatch(
+                "learning.row_baseline",
+                "Off (plain values, no baselines)".into(),
+                format!("{:?}", learning.row_baseline),
+            ));
+        }
         let learning = &LearnConfig {
             row_baseline: if file.row_baseline.is_on() {
                 file.row_baseline
@@ -492,15 +499,17 @@ mod tests {
             // the config says.
             let back = TeamPolicy::from_json(&json, kind, size, &enc, &learn()).unwrap();
             assert_eq!(back, p);
-            // A file without baselines, where the config asks for them: its values as they
-            // are, every baseline at 0.
+            // A file without baselines holds plain values: refused where the config asks for
+            // baselines, which would mix advantages into its rows.
             let plain = trained(kind, size);
             let json = plain.to_json(&enc);
             assert!(!json.contains("baseline"), "{json}");
-            let back = TeamPolicy::from_json(&json, kind, size, &enc, &with).unwrap();
-            assert!(back.has_baselines());
-            assert_eq!(back.tables[0].row(17), plain.tables[0].row(17));
-            assert_eq!(back.tables[0].baseline(17), (0.0, 0));
+            let e = TeamPolicy::from_json(&json, kind, size, &enc, &with).unwrap_err();
+            assert!(
+                e.to_string()
+                    .contains("learning.row_baseline is Off (plain values, no baselines) in the file but Trial"),
+                "{e}"
+            );
         }
         // Baselines that do not fit are refused by name.
         let mut p = TeamPolicy::new(TeamKind::Aspl, 3, enc.states(), &with).unwrap();

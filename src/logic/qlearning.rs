@@ -142,12 +142,15 @@ pub enum RowBaseline {
     /// No baseline: each entry is the average of its own returns (the paper's table).
     #[default]
     Off,
-    /// The baseline as the trial began: every update of a backup compares its return with
-    /// the b of the trials before, and b takes the trial's returns when the backup ends. A
-    /// row's first trial has nothing to compare with, and its entries learn 0.
+    /// The baseline as the robot's backup of the trial began: every update of a backup
+    /// compares its return with b as it stood then, and b takes the backup's returns when it
+    /// ends. Robots that share a table back up one after another at a trial's end, so a later
+    /// robot's b already holds the earlier robots' returns of the same trial. A row b has
+    /// never taken a return for has nothing to compare with, and its entries learn 0 (an
+    /// update that counts, so it pulls an entry's early average towards 0).
     Trial,
     /// The baseline moves with every update, inside a backup too: an update compares its
-    /// return with b as the walk back through the history has left it (round 34's first arm).
+    /// return with b as the walk back through the history has left it (round 34's arm 2).
     /// The walk starts at the trial's end, so b has already taken the large returns of the
     /// last decisions when it reaches the earlier ones of the same trial.
     Update,
