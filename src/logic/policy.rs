@@ -116,10 +116,17 @@ impl TeamPolicy {
         })
     }
 
-    /// Whether the team's tables keep row baselines (`learning.row_baseline`): their entries
-    /// are advantages over them.
+    /// How the team's row baselines move (`learning.row_baseline`; the same for every table of
+    /// a team). `Off`: plain values; otherwise the entries are advantages over them.
+    pub fn baseline_mode(&self) -> RowBaseline {
+        self.tables
+            .first()
+            .map_or(RowBaseline::Off, QTable::baseline_mode)
+    }
+
+    /// Whether the team's tables keep row baselines.
     pub fn has_baselines(&self) -> bool {
-        self.tables.first().is_some_and(QTable::has_baselines)
+        self.baseline_mode().is_on()
     }
 
     /// Whether the team's robots share one table.
@@ -178,11 +185,8 @@ impl TeamPolicy {
                         .collect()
                 })
                 .collect(),
-            row_baseline: self
-                .tables
-                .first()
-                .map_or(RowBaseline::Off, QTable::baseline_mode),
-            baselines: if self.has_baselines() {
+            row_baseline: self.baseline_mode(),
+            baselines: if self.baseline_mode().is_on() {
                 self.tables
                     .iter()
                     .map(|t| {
@@ -272,7 +276,8 @@ impl TeamPolicy {
         // A file with row baselines holds advantages, which mean something only beside them:
         // its tables keep its baselines, moving as they did, whatever the config says. A file
         // without them holds plain averages, which would mix with advantages in one row as
-        // soon as it learned: it is refused where the config asks for baselines.
+        // soon as it learned: it is refused where the config asks for baselines. Either way
+        // the tables take the file's mode.
         if !file.row_baseline.is_on() && learning.row_baseline.is_on() {
             return Err(mismatch(
                 "learning.row_baseline",
@@ -281,11 +286,7 @@ impl TeamPolicy {
             ));
         }
         let learning = &LearnConfig {
-            row_baseline: if file.row_baseline.is_on() {
-                file.row_baseline
-            } else {
-                learning.row_baseline
-            },
+            row_baseline: file.row_baseline,
             ..learning.clone()
         };
         if !file.row_baseline.is_on() && !file.baselines.is_empty() {

@@ -268,6 +268,21 @@ pub struct RowBaselines {
     pending: Vec<(u32, f32)>,
 }
 
+impl RowBaselines {
+    /// Moves row `r`'s b towards `target` by `max(α, 1/N)` (its N-th return; the first sets
+    /// it) and returns b as it was before, or `target` for a row's first return.
+    fn take(&mut self, r: usize, target: f32, alpha: f32) -> f32 {
+        let before = if self.n[r] == 0 {
+            target
+        } else {
+            self.value[r]
+        };
+        self.n[r] = self.n[r].saturating_add(1);
+        self.value[r] = before + alpha.max(1.0 / self.n[r] as f32) * (target - before);
+        before
+    }
+}
+
 /// The count-weighted mean of each action over the tried entries of a group of rows (row `r`
 /// is in group `r % groups`: an ASPL table's level), kept beside a [`QTable`] for
 /// `learning.level_backoff`.
@@ -318,11 +333,6 @@ impl QTable {
     /// How the table's row baselines move; `Off` for a table without them.
     pub fn baseline_mode(&self) -> RowBaseline {
         self.baselines.as_ref().map_or(RowBaseline::Off, |b| b.mode)
-    }
-
-    /// Whether the table keeps row baselines (its entries are advantages).
-    pub fn has_baselines(&self) -> bool {
-        self.baselines.is_some()
     }
 
     /// Row `r`'s baseline b and its updates N; `(0, 0)` for a table without baselines.
@@ -486,14 +496,9 @@ impl QTable {
                     target - b.value[r]
                 }
             }
-            Some(b) => {
-                // A row's first return is its baseline: the entry it updates learns 0, not
-                // that return against a baseline that has seen nothing.
-                let before = if b.n[r] == 0 { target } else { b.value[r] };
-                b.n[r] = b.n[r].saturating_add(1);
-                b.value[r] = before + alpha.max(1.0 / b.n[r] as f32) * (target - before);
-                target - before
-            }
+            // A row's first return is its baseline: the entry it updates learns 0, not that
+            // return against a baseline that has seen nothing.
+            Some(b) => target - b.take(r, target, alpha),
             None => target,
         };
         let q = &mut self.values[i];
@@ -509,10 +514,7 @@ impl QTable {
             return;
         };
         for (r, target) in std::mem::take(&mut b.pending) {
-            let r = r as usize;
-            b.n[r] = b.n[r].saturating_add(1);
-            let before = if b.n[r] == 1 { target } else { b.value[r] };
-            b.value[r] = before + alpha.max(1.0 / b.n[r] as f32) * (target - before);
+            b.take(r as usize, target, alpha);
         }
     }
 
