@@ -303,6 +303,10 @@ fn bad_configs_are_named() {
             "(learning: (row_baseline: Sometimes))",
             &["Sometimes", "`Off`, `Trial`, or `Update`"],
         ),
+        (
+            "(learning: (progress_reward: -0.5))",
+            &["learning.progress_reward", "[0, 10]"],
+        ),
     ];
     for (i, (text, needles)) in cases.iter().enumerate() {
         let path = dir.path().join(format!("bad{i}.ron"));

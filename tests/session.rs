@@ -454,3 +454,39 @@ fn row_baselines_are_learned_beside_the_tables_and_kept_by_their_files() {
     });
     assert!(differs);
 }
+
+#[test]
+fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
+    let train = |w: f32| {
+        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+        c.learning.progress_reward = w;
+        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
+        s.play_game();
+        s.play_game();
+        (s.config().clone(), s.policies().clone())
+    };
+    let (shaped_config, shaped) = train(1.0);
+    let (plain_config, plain) = train(0.0);
+    // The paper's reading stays out of configs and manifests, so they read as before.
+    assert!(!plain_config.to_ron().contains("progress_reward"));
+    let text = shaped_config.to_ron();
+    assert!(text.contains("progress_reward: 1.0"), "{text}");
+    assert_eq!(
+        aspl_soccer::logic::config::SimConfig::from_ron(&text)
+            .unwrap()
+            .learning
+            .progress_reward,
+        1.0
+    );
+    // The same games credit other returns, at both teams (each learns with the option).
+    for team in Team::BOTH {
+        let (a, b) = (
+            &shaped[team].as_ref().unwrap().tables[0],
+            &plain[team].as_ref().unwrap().tables[0],
+        );
+        assert!((0..a.rows()).any(|r| a.row(r) != b.row(r)), "{team:?}");
+    }
+    // Still one seed, one result.
+    let (_, again) = train(1.0);
+    assert_eq!(again, shaped);
+}

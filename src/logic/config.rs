@@ -673,6 +673,14 @@ impl SimConfig {
             false,
             false,
         )?;
+        check(
+            "learning.progress_reward",
+            l.progress_reward,
+            0.0,
+            10.0,
+            false,
+            false,
+        )?;
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         let m = &self.metrics;
         check("metrics.shot_zone", m.shot_zone, 0.0, 2.0, true, false)?;

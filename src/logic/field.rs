@@ -139,6 +139,18 @@ pub fn nearest_opponent_repulsion(p: Vec2, opponents: &[Vec2], w: &PotentialWeig
         .fold(0.0, f32::max)
 }
 
+/// How far the ball is along the line from the centre of the robot's own goal mouth to the
+/// opponents': 0 at its own goal, 1 at the opponents' (outside [0, 1] behind either line).
+/// The per-decision reward of `learning.progress_reward` is its change.
+pub fn ball_progress(view: &LocalView) -> f32 {
+    let axis = view.goal - view.own_goal;
+    let len2 = axis.length_squared();
+    if len2 == 0.0 {
+        return 0.5;
+    }
+    (view.ball - view.own_goal).dot(axis) / len2
+}
+
 /// Computes the four potentials of the learner of `view` (SPEC section 2).
 pub fn potentials(view: &LocalView, w: &PotentialWeights) -> Potentials {
     let min = w.min_distance_m;

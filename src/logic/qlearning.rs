@@ -123,6 +123,16 @@ pub struct LearnConfig {
     /// ([`RowBaseline`]). Off is the paper's table.
     #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
     pub row_baseline: RowBaseline,
+    /// Weight of a per-decision reward for the ball's progress: each entry of a history also
+    /// earns `w · (p(t+1) − p(t))`, where p is the ball's [`ball_progress`] when an entry was
+    /// made (0 at the own goal, 1 at the opponents'), so a decision is credited with how far
+    /// the ball moved towards the opponents' goal until the next decision. 0 is the paper's
+    /// rewards, ±1 at a trial's end only; not 0 changes equation 5 and is a diagnostic
+    /// reading (ABLATIONS round 35), not the method.
+    ///
+    /// [`ball_progress`]: crate::logic::field::ball_progress
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub progress_reward: f32,
 }
 
 /// `learning.row_baseline`: each row learns a baseline b, the running average of every
@@ -182,6 +192,7 @@ impl Default for LearnConfig {
             neutral_actions: Vec::new(),
             level_backoff: 0.0,
             row_baseline: RowBaseline::Off,
+            progress_reward: 0.0,
         }
     }
 }
@@ -544,6 +555,9 @@ pub struct HistoryEntry {
     pub action: u16,
     /// `max_k Q(row, u_k)` when the entry was made.
     pub v: f32,
+    /// The ball's progress towards the opponents' goal when the entry was made
+    /// ([`crate::logic::field::ball_progress`]); read only with `learning.progress_reward`.
+    pub progress: f32,
 }
 
 /// The history list H(p) of one robot, keeping the newest `h_max` entries (equation 3:
@@ -605,14 +619,24 @@ impl History {
 ///
 /// With `first_visit`, the targets are the same, but each (row, action) is updated only at
 /// its earliest entry in the list: one sample per entry per trial.
+///
+/// With `progress_reward` w > 0, every entry but the last also earns `w · (p(t+1) − p(t))`,
+/// the ball's progress until the next entry: `Q_new(t) = w (p(t+1) − p(t)) + γ (λ Q_new(t+1)
+/// + (1 − λ) v(i(t+1)))`. The last entry's target stays `R(t_e)`.
 pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnConfig) {
     let (alpha, gamma, lambda) = (cfg.alpha, cfg.gamma, cfg.lambda);
+    let w = cfg.progress_reward;
     let mut target = reward;
     let mut next_v = 0.0;
+    let mut next_progress = 0.0;
     let n = history.len();
     for (k, e) in history.entries().rev().enumerate() {
         if k > 0 {
             target = gamma * (lambda * target + (1.0 - lambda) * next_v);
+            // Only when on: adding 0.0 could turn a -0.0 into 0.0 and change a file's bits.
+            if w != 0.0 {
+                target += w * (next_progress - e.progress);
+            }
         }
         // Entry index from the oldest: an earlier entry with the same row and action takes
         // this trial's one update instead.
@@ -629,6 +653,7 @@ pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnCon
         } else {
             e.v
         };
+        next_progress = e.progress;
     }
     table.end_trial(alpha);
     table.refresh_means();
@@ -800,7 +825,12 @@ mod tests {
     fn history(entries: &[(u32, u16, f32)]) -> History {
         let mut h = History::new(100);
         for &(row, action, v) in entries {
-            h.push(HistoryEntry { row, action, v });
+            h.push(HistoryEntry {
+                row,
+                action,
+                v,
+                progress: 0.0,
+            });
         }
         h
     }
@@ -840,6 +870,36 @@ mod tests {
         assert_eq!(t2.counts(3)[0], 5);
         // Untouched entries stay zero.
         assert_eq!(t.row(0)[1], 0.0);
+    }
+
+    #[test]
+    fn progress_reward_credits_each_entry_with_the_ball_s_progress_until_the_next() {
+        // Three entries in three rows; the ball at 0.5, 0.8, 0.6 of the way to the opponents'
+        // goal when each was made (oldest first); stored v = 0; a conceded goal.
+        let mut h = History::new(10);
+        for (row, progress) in [(0, 0.5), (1, 0.8), (2, 0.6)] {
+            h.push(HistoryEntry {
+                row,
+                action: 0,
+                v: 0.0,
+                progress,
+            });
+        }
+        let plain = cfg(1.0, 0.5, 1.0, false);
+        let shaped = LearnConfig {
+            progress_reward: 2.0,
+            ..plain.clone()
+        };
+        let mut t = QTable::new(3, 1);
+        backup(&mut t, &h, -1.0, &shaped);
+        // t2: R = -1. t1: 2 (0.6 - 0.8) + 0.5 · -1 = -0.9. t0: 2 (0.8 - 0.5) + 0.5 · -0.9 = 0.15.
+        assert!(close(t.row(2)[0], -1.0));
+        assert!(close(t.row(1)[0], -0.9), "{}", t.row(1)[0]);
+        assert!(close(t.row(0)[0], 0.15), "{}", t.row(0)[0]);
+        // Off, the progress is not read: the paper's backup.
+        let mut p = QTable::new(3, 1);
+        backup(&mut p, &h, -1.0, &plain);
+        assert!(close(p.row(1)[0], -0.5) && close(p.row(0)[0], -0.25));
     }
 
     #[test]
@@ -892,6 +952,7 @@ mod tests {
                 row: i,
                 action: 0,
                 v: 0.0,
+                progress: 0.0,
             });
         }
         let rows: Vec<u32> = h.entries().map(|e| e.row).collect();
@@ -1029,6 +1090,7 @@ mod tests {
             row: 0,
             action: 1,
             v: 0.0,
+            progress: 0.0,
         });
         backup(&mut t, &h, 1.0, &cfg(0.1, 0.9, 0.9, false));
         assert_eq!(t.baseline(0).1, 5);

@@ -11,7 +11,7 @@ use super::{
 };
 use crate::logic::aspl::{ALL_ACTIONS, Level, SUBSPACE, action_index, rule_context, select_level};
 use crate::logic::config::TeamKind;
-use crate::logic::field::potentials;
+use crate::logic::field::{ball_progress, potentials};
 use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
     AsplTable, History, HistoryEntry, QTable, backed_off_values, beta_at, boltzmann_sample,
@@ -45,6 +45,7 @@ fn choose_in_row(
     beta: f32,
     pessimism: f32,
     default: Option<usize>,
+    progress: f32,
     rng: &mut ChaCha8Rng,
     scratch: &mut Scratch,
     history: &mut History,
@@ -56,6 +57,7 @@ fn choose_in_row(
                 row: row as u32,
                 action: u as u16,
                 v: table.max(row),
+                progress,
             });
         }
         return a;
@@ -80,6 +82,7 @@ fn choose_in_row(
         row: row as u32,
         action: u as u16,
         v: table.max(row),
+        progress,
     });
     Some(u)
 }
@@ -208,6 +211,7 @@ fn choose_actions(
                     beta,
                     pessimism,
                     Some(n),
+                    ball_progress(&perception.0),
                     &mut rng.0,
                     &mut scratch,
                     &mut learner.history,
@@ -227,6 +231,7 @@ fn choose_actions(
                     beta,
                     pessimism,
                     None,
+                    ball_progress(&perception.0),
                     &mut rng.0,
                     &mut scratch,
                     &mut learner.history,
