@@ -5,6 +5,7 @@ mod common;
 
 use aspl_soccer::logic::config::TeamKind;
 use aspl_soccer::logic::pitch::{RobotId, Team};
+use aspl_soccer::logic::qlearning::LearnConfig;
 use aspl_soccer::logic::team::PerTeam;
 use aspl_soccer::sim::{Learning, Session};
 use bevy::math::Vec2;
@@ -404,20 +405,28 @@ fn a_levels_neutral_action_is_what_untried_states_play() {
     );
 }
 
+/// A 3 v 3 match of ASPL against pure Q (seed 9, 300 cycles a game), both learning, with
+/// `learning` changed by `set`, after two games: its config and its teams' policies.
+fn train_two_games(
+    set: impl Fn(&mut LearnConfig),
+) -> (
+    aspl_soccer::logic::config::SimConfig,
+    PerTeam<Option<aspl_soccer::logic::policy::TeamPolicy>>,
+) {
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+    set(&mut c.learning);
+    let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
+    s.play_game();
+    s.play_game();
+    (s.config().clone(), s.policies().clone())
+}
+
 #[test]
 fn row_baselines_are_learned_beside_the_tables_and_kept_by_their_files() {
     use aspl_soccer::logic::policy::TeamPolicy;
     use aspl_soccer::logic::qlearning::RowBaseline;
-    let train = |baselines: RowBaseline| {
-        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
-        c.learning.row_baseline = baselines;
-        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
-        s.play_game();
-        s.play_game();
-        (s.config().clone(), s.policies().clone())
-    };
-    let (c, trained) = train(RowBaseline::Trial);
-    let (_, plain) = train(RowBaseline::Off);
+    let (c, trained) = train_two_games(|l| l.row_baseline = RowBaseline::Trial);
+    let (_, plain) = train_two_games(|_| {});
     for team in Team::BOTH {
         let p = trained[team].as_ref().unwrap();
         assert!(p.has_baselines());
@@ -457,16 +466,9 @@ fn row_baselines_are_learned_beside_the_tables_and_kept_by_their_files() {
 
 #[test]
 fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
-    let train = |w: f32| {
-        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
-        c.learning.progress_reward = w;
-        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
-        s.play_game();
-        s.play_game();
-        (s.config().clone(), s.policies().clone())
-    };
-    let (shaped_config, shaped) = train(1.0);
-    let (plain_config, plain) = train(0.0);
+    let shaped_run = |l: &mut LearnConfig| l.progress_reward = 1.0;
+    let (shaped_config, shaped) = train_two_games(shaped_run);
+    let (plain_config, plain) = train_two_games(|_| {});
     // The paper's reading stays out of configs and manifests, so they read as before.
     assert!(!plain_config.to_ron().contains("progress_reward"));
     let text = shaped_config.to_ron();
@@ -487,6 +489,6 @@ fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
         assert!((0..a.rows()).any(|r| a.row(r) != b.row(r)), "{team:?}");
     }
     // Still one seed, one result.
-    let (_, again) = train(1.0);
+    let (_, again) = train_two_games(shaped_run);
     assert_eq!(again, shaped);
 }

@@ -101,12 +101,10 @@ impl TeamPolicy {
             TeamKind::Q => vec![QTable::new(states, ALL_ACTIONS)],
             _ => return None,
         };
-        let tables = if learning.row_baseline.is_on() {
-            let mode = learning.row_baseline;
-            tables.into_iter().map(|t| t.with_baselines(mode)).collect()
-        } else {
-            tables
-        };
+        let tables = tables
+            .into_iter()
+            .map(|t| t.with_baselines(learning.row_baseline))
+            .collect();
         Some(TeamPolicy {
             kind,
             tables,
