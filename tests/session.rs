@@ -492,3 +492,56 @@ fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
     let (_, again) = train_two_games(shaped_run);
     assert_eq!(again, shaped);
 }
+
+/// Search takes a robot to the home it perceives: a field player's formation spot moved along
+/// the pitch with the ball (`rule.home_follows_ball`), and the keeper's guard spot between the
+/// ball and its goal, or its kick-off spot with `rule.keeper_in_goal`. (Before
+/// `docs/ABLATIONS.md` round 36 the drive read the kick-off spot, so neither ever moved.)
+/// Both teams are human with no robot driven: every robot plays Search.
+#[test]
+fn search_goes_to_the_home_the_robot_perceives() {
+    let ball = Vec2::new(0.0, 0.85);
+    let play = |follows: f32, in_goal: bool| {
+        let mut c = common::config(5, TeamKind::Human, TeamKind::Human, 400, 5);
+        c.rule.home_follows_ball = follows;
+        c.rule.keeper_in_goal = in_goal;
+        let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
+        s.run_steps(1);
+        let start = s.robots();
+        s.place_ball(ball);
+        let per_cycle = s.config().steps_per_cycle;
+        s.run_steps(60 * per_cycle);
+        assert!(s.ball().distance(ball) < 0.01, "no robot touched the ball");
+        let end = s.robots();
+        start
+            .into_iter()
+            .zip(end)
+            .map(|(a, b)| (a.id, a.pos, b.pos))
+            .collect::<Vec<_>>()
+    };
+    for (follows, in_goal) in [(0.5, false), (0.0, false), (0.5, true)] {
+        for (id, from, to) in play(follows, in_goal) {
+            let moved = to - from;
+            if id.number == 1 {
+                // The keeper leaves its kick-off spot in the goal mouth for the ball's side,
+                // or stays in it.
+                assert!(
+                    if in_goal {
+                        moved.length() < 0.03
+                    } else {
+                        to.y > 0.05 // the guard spot is 0.073 m to the ball's side
+                    },
+                    "{id:?} at {to} (from {from}), in goal {in_goal}"
+                );
+                continue;
+            }
+            // Field players shift by half the ball's x (the deepest one up to the limit
+            // 0.1 m off its goal line), or stay put with 0.
+            let want = (from.x + follows * ball.x).clamp(-1.0, 1.0) - from.x;
+            assert!(
+                (moved.x - want).abs() < 0.04 && moved.y.abs() < 0.04,
+                "{id:?} moved {moved}, wanted ({want}, 0), follows {follows}"
+            );
+        }
+    }
+}

@@ -245,16 +245,25 @@ pub struct RuleConfig {
     /// What the press conditions measure.
     pub press: PressMeasure,
     /// Robot 1 of a team of [`Self::keeper_from`] or more keeps goal: `IsKeeper` holds for it,
-    /// and its home (where Search takes it) is a guard spot on the line from its goal centre to
-    /// the ball, just off the goal line, instead of its formation spot.
+    /// and its home (where Search takes it) is its kick-off spot in the goal mouth, or with
+    /// [`Self::keeper_in_goal`] off a guard spot on the line from its goal centre to the ball.
     pub keeper: bool,
     /// The smallest team with a keeper (its kick-off spot in goal, and the role when
     /// [`Self::keeper`] is on); the paper's MiroSot team of 5 has one. Default 4: at 3 v 3 all
     /// three robots play in the field.
     pub keeper_from: usize,
-    /// Field players' homes shift along the pitch by this fraction of the ball's x (0: the
-    /// fixed formation), so Search keeps the team's shape around the ball.
+    /// Field players' homes shift along the pitch by this fraction of the ball's x (0, the
+    /// default: the fixed formation), so Search keeps the team's shape around the ball.
     pub home_follows_ball: f32,
+    /// The keeper's home is its kick-off spot in the goal mouth (true, the default) or a guard
+    /// spot 30 % of the goal width out on the line from its goal centre to the ball (false).
+    ///
+    /// Every build before `docs/ABLATIONS.md` round 36 played fixed homes and the keeper in
+    /// its goal mouth whatever the config said (the drive read the kick-off spot, not the
+    /// home the robot perceives), so the defaults are what every earlier study measured.
+    /// Round 36 measured the other readings: a stronger untrained team, and less learning.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub keeper_in_goal: bool,
     /// Ordered rules; the first match wins.
     pub rules: Vec<Rule>,
 }
@@ -271,7 +280,8 @@ impl Default for RuleConfig {
     /// nearest opponent's RP_Qi (the paper's equation 1 lists RP_Qi per opponent); robot 1
     /// of a team of four or more keeps goal; only one robot makes the support run to the
     /// opponent goal (the method's premise, no overlap of teammates' actions, beyond level
-    /// 4); field players' homes follow the ball by half its x. A robot that has the ball
+    /// 4); homes are the formation's kick-off spots, the keeper's in its goal mouth (round
+    /// 36: what every earlier study played, and the reading that learns). A robot that has the ball
     /// but matched none of the ball rules keeps dribbling rather than walking away from it.
     /// `docs/configs/legacy.ron` holds the project's earlier rule.
     fn default() -> Self {
@@ -285,7 +295,8 @@ impl Default for RuleConfig {
             press: PressMeasure::Nearest,
             keeper: true,
             keeper_from: 4,
-            home_follows_ball: 0.5,
+            home_follows_ball: 0.0,
+            keeper_in_goal: true,
             rules: vec![
                 rule(&[IsKeeper, HasBall], Level::KickAway),
                 rule(

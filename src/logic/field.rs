@@ -66,7 +66,8 @@ pub struct LocalView {
     pub goal: Vec2,
     /// Centre of the own goal mouth.
     pub own_goal: Vec2,
-    /// The robot's home position in the formation (for a keeper: its guard spot).
+    /// Where Search takes the robot: its formation spot (moved along the pitch with the ball by
+    /// `rule.home_follows_ball`), or for a keeper its spot in the goal mouth or its guard spot.
     pub home: Vec2,
     /// Whether the robot keeps goal (robot 1 of a team of 4 or more, when the rule has a
     /// keeper).

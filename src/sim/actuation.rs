@@ -11,7 +11,7 @@ use rand_distr::StandardNormal;
 use super::sensing::pose;
 use super::{
     Ball, ChosenAction, ExternalAction, ExternalCommand, HumanCommand, KickEvent, MatchConfig,
-    MatchPitch, MatchState, PotentialField, Robot, RobotRng, SimSystems, StepEvents,
+    MatchPitch, MatchState, Perception, PotentialField, Robot, RobotRng, SimSystems, StepEvents,
 };
 use crate::logic::action::{ActionInput, Command, Noise, heading_vec, kickable, plan};
 use crate::logic::aspl::Level;
@@ -37,6 +37,7 @@ fn apply_actions(
             &PotentialField,
             &HumanCommand,
             &ExternalCommand,
+            &Perception,
             &mut ChosenAction,
             &mut ExternalForce,
             &mut Velocity,
@@ -63,7 +64,9 @@ fn apply_actions(
     let p = &config.robot;
     let noise = &config.noise;
     let cycle_s = config.steps_per_cycle as f32 * config.dt();
-    for (robot, t, field, human, external, mut chosen, mut force, mut vel, mut rng) in &mut robots {
+    for (robot, t, field, human, external, seen, mut chosen, mut force, mut vel, mut rng) in
+        &mut robots
+    {
         // An external robot's raw command, if it has one (it replaces the level's plan).
         let raw = match external.0 {
             Some(ExternalAction::Raw { drive, kick }) if config.is_external(robot.id) => {
@@ -91,7 +94,9 @@ fn apply_actions(
             ball: ball_pos,
             goal: pitch.opponent_goal(id.team),
             own_goal: pitch.own_goal(id.team),
-            home: robot.home,
+            // The home the robot perceives: its formation spot moved with the ball
+            // (`rule.home_follows_ball`), or the keeper's guard spot.
+            home: seen.0.home,
             escape: field.potentials.v_rp_q,
             receiver,
         };

@@ -244,7 +244,7 @@ fn choose_actions(
                 let u = rng.random_range(0..ALL_ACTIONS);
                 (Level::from_index(u / SUBSPACE), u % SUBSPACE)
             }
-            // The human's own robot is driven by `HumanCommand`; the others hold position.
+            // The human's own robot is driven by `HumanCommand`; the others keep to their homes.
             TeamKind::Human => (Level::Search, action_index(2, 3)),
             // Every robot of an external team is decided above.
             TeamKind::External => continue,
