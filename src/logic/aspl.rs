@@ -262,7 +262,8 @@ pub struct RuleConfig {
     /// its goal mouth whatever the config said (the drive read the kick-off spot, not the
     /// home the robot perceives), so the defaults are what every earlier study measured.
     /// Round 36 measured the other readings: a stronger untrained team, and less learning.
-    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    /// Always written, so a file names what it played: a file without it is from a build
+    /// that played the keeper in goal, which is what it reads as.
     pub keeper_in_goal: bool,
     /// Ordered rules; the first match wins.
     pub rules: Vec<Rule>,
