@@ -500,11 +500,10 @@ fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
 /// Both teams are human with no robot driven: every robot plays Search.
 #[test]
 fn search_goes_to_the_home_the_robot_perceives() {
-    let ball = Vec2::new(0.0, 0.85);
-    let play = |follows: f32, in_goal: bool| {
+    // Every robot's (id, kick-off spot, position 6 s after the ball was placed at `ball`).
+    let play = |ball: Vec2, set: &dyn Fn(&mut aspl_soccer::logic::aspl::RuleConfig)| {
         let mut c = common::config(5, TeamKind::Human, TeamKind::Human, 400, 5);
-        c.rule.home_follows_ball = follows;
-        c.rule.keeper_in_goal = in_goal;
+        set(&mut c.rule);
         let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
         s.run_steps(1);
         let start = s.robots();
@@ -519,28 +518,34 @@ fn search_goes_to_the_home_the_robot_perceives() {
             .map(|(a, b)| (a.id, a.pos, b.pos))
             .collect::<Vec<_>>()
     };
-    for (follows, in_goal) in [(0.5, false), (0.0, false), (0.5, true)] {
-        for (id, from, to) in play(follows, in_goal) {
+    // Field players (no keeper at 5 a side here, so no defender walks into one): they shift
+    // by the fraction of the ball's x (the deepest up to the limit 0.1 m off the goal line),
+    // or stay put with 0.
+    let ball = Vec2::new(0.4, 0.85);
+    for follows in [0.5, 0.0] {
+        for (id, from, to) in play(ball, &|r| {
+            r.keeper_from = 6;
+            r.home_follows_ball = follows;
+        }) {
             let moved = to - from;
-            if id.number == 1 {
-                // The keeper leaves its kick-off spot in the goal mouth for the ball's side,
-                // or stays in it.
-                assert!(
-                    if in_goal {
-                        moved.length() < 0.03
-                    } else {
-                        to.y > 0.05 // the guard spot is 0.073 m to the ball's side
-                    },
-                    "{id:?} at {to} (from {from}), in goal {in_goal}"
-                );
-                continue;
-            }
-            // Field players shift by half the ball's x (the deepest one up to the limit
-            // 0.1 m off its goal line), or stay put with 0.
             let want = (from.x + follows * ball.x).clamp(-1.0, 1.0) - from.x;
             assert!(
                 (moved.x - want).abs() < 0.04 && moved.y.abs() < 0.04,
                 "{id:?} moved {moved}, wanted ({want}, 0), follows {follows}"
+            );
+        }
+    }
+    // The keeper leaves its kick-off spot in the goal mouth for the ball's side (the guard
+    // spot is 0.073 m out of line with a ball at (0, 0.85)), or stays on it.
+    for in_goal in [false, true] {
+        let keepers = play(Vec2::new(0.0, 0.85), &|r| r.keeper_in_goal = in_goal)
+            .into_iter()
+            .filter(|(id, ..)| id.number == 1);
+        for (id, from, to) in keepers {
+            let stayed = (to - from).length() < 0.03;
+            assert!(
+                if in_goal { stayed } else { to.y > 0.05 },
+                "{id:?} at {to} (from {from}), in goal {in_goal}"
             );
         }
     }

@@ -94,8 +94,8 @@ fn apply_actions(
             ball: ball_pos,
             goal: pitch.opponent_goal(id.team),
             own_goal: pitch.own_goal(id.team),
-            // The home the robot perceives: its formation spot moved with the ball
-            // (`rule.home_follows_ball`), or the keeper's guard spot.
+            // The home the robot perceives (sensing places it as `rule.home_follows_ball`
+            // and `rule.keeper_in_goal` say), not its kick-off spot.
             home: seen.0.home,
             escape: field.potentials.v_rp_q,
             receiver,

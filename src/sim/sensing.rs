@@ -82,10 +82,12 @@ pub(super) fn perceive(
     view.goal = pitch.opponent_goal(id.team);
     view.own_goal = pitch.own_goal(id.team);
     view.keeper = rule.keeper && id.number == 1 && rule.has_keeper(config.team(id.team).size);
-    view.home = if view.keeper && !rule.keeper_in_goal {
-        guard_spot(pitch, view.own_goal, ball)
-    } else if view.keeper {
-        robot.home
+    view.home = if view.keeper {
+        if rule.keeper_in_goal {
+            robot.home
+        } else {
+            guard_spot(pitch, view.own_goal, ball)
+        }
     } else if rule.home_follows_ball != 0.0 {
         let limit = pitch.half_length() - 0.1;
         let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);

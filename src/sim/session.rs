@@ -477,9 +477,9 @@ impl Session {
     }
 
     /// Drives robot `id` of a `human` team: a direction and throttle (length ≤ 1, pitch
-    /// coordinates) and a kick; every other robot of a human team keeps to its home (Search:
-    /// the formation spot moved with the ball, the keeper's guard spot). `None` releases
-    /// all of them. Returns whether `id` takes the command (its team is human).
+    /// coordinates) and a kick; every other robot of a human team keeps to its home (Search,
+    /// as `rule.home_follows_ball` and `rule.keeper_in_goal` place it). `None` releases all
+    /// of them. Returns whether `id` takes the command (its team is human).
     pub fn drive(&mut self, id: Option<RobotId>, drive: Vec2, kick: bool) -> bool {
         let drive = drive.clamp_length_max(1.0);
         let config = self.config();
