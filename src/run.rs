@@ -679,7 +679,7 @@ fn read_checkpoint(
     }
     let text = crate::files::read_text(&path)?;
     let bad = |why: String| RunError::Invalid(format!("{}: {why}", path.display()));
-    let k: Checkpoint =
+    let mut k: Checkpoint =
         serde_json::from_str(&text).map_err(|e| bad(format!("not a valid checkpoint: {e}")))?;
     if k.format != CHECKPOINT_FORMAT || k.version != CHECKPOINT_VERSION {
         return Err(bad(format!(
@@ -694,6 +694,15 @@ fn read_checkpoint(
             k.games,
             k.reports.len()
         )));
+    }
+    // Every build writes `rule.keeper_in_goal`; a checkpoint without it comes from a build
+    // before docs/ABLATIONS.md round 36, whose Search drove to the kick-off spots whatever
+    // `rule.home_follows_ball` said (and kept the keeper in goal, which the missing field
+    // reads as). It continues with the homes it played, so it resumes to its own bits.
+    let written = serde_json::from_str::<serde_json::Value>(&text)
+        .map_err(|e| bad(format!("not a valid checkpoint: {e}")))?;
+    if written.pointer("/config/rule/keeper_in_goal").is_none() {
+        k.config.rule.home_follows_ball = 0.0;
     }
     let o = RunOptions {
         config: k.config.clone(),

@@ -162,6 +162,32 @@ fn interrupted_runs_resume_to_the_same_bits() {
         games: 99,
         ..options(&cut)
     };
+    // A checkpoint written before `rule.keeper_in_goal` existed names a
+    // `home_follows_ball` its build never played (its Search drove to the kick-off spots):
+    // it resumes with the homes it played, to the uninterrupted run's bits.
+    let old = dir.path().join("old");
+    std::fs::create_dir_all(&old).unwrap();
+    for e in std::fs::read_dir(&cut).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), old.join(e.file_name())).unwrap();
+    }
+    let mut k: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(old.join(CHECKPOINT_FILE)).unwrap()).unwrap();
+    let rule = k
+        .pointer_mut("/config/rule")
+        .unwrap()
+        .as_object_mut()
+        .unwrap();
+    assert!(rule.remove("keeper_in_goal").is_some());
+    rule.insert("home_follows_ball".into(), serde_json::json!(0.5));
+    std::fs::write(old.join(CHECKPOINT_FILE), serde_json::to_vec(&k).unwrap()).unwrap();
+    let old_resume = RunOptions {
+        resume: Resume::Adopt,
+        ..options(&old)
+    };
+    run_with_progress(&old_resume, ProgressBar::hidden(), &mut || {}).unwrap();
+    same_results(&whole, &old);
+
     run_with_progress(&resume, ProgressBar::hidden(), &mut || {}).unwrap();
     same_results(&whole, &cut);
     // A finished run has nothing to resume; a damaged checkpoint is refused by name.

@@ -522,13 +522,17 @@ fn search_goes_to_the_home_the_robot_perceives() {
     // by the fraction of the ball's x (the deepest up to the limit 0.1 m off the goal line),
     // or stay put with 0.
     let ball = Vec2::new(0.4, 0.85);
+    let limit = common::config(5, TeamKind::Human, TeamKind::Human, 400, 5)
+        .pitch()
+        .half_length()
+        - 0.1;
     for follows in [0.5, 0.0] {
         for (id, from, to) in play(ball, &|r| {
             r.keeper_from = 6;
             r.home_follows_ball = follows;
         }) {
             let moved = to - from;
-            let want = (from.x + follows * ball.x).clamp(-1.0, 1.0) - from.x;
+            let want = (from.x + follows * ball.x).clamp(-limit, limit) - from.x;
             assert!(
                 (moved.x - want).abs() < 0.04 && moved.y.abs() < 0.04,
                 "{id:?} moved {moved}, wanted ({want}, 0), follows {follows}"
