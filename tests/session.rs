@@ -554,3 +554,112 @@ fn search_goes_to_the_home_the_robot_perceives() {
         }
     }
 }
+
+/// `learning.fixed_levels` knocks a level out: a loaded table's rows of it are not played (its
+/// decisions are its neutral action, as an untrained team's), the other levels play their
+/// tables as before, and in training it learns nothing while the others learn.
+#[test]
+fn a_knocked_out_level_plays_its_neutral_action_and_learns_nothing() {
+    use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, SUBSPACE, action_index};
+    use aspl_soccer::logic::policy::TeamPolicy;
+    let dash = Level::DashToBall.index();
+    // Every Dash-to-Ball row of this table says "straight at full force", well tried.
+    let trusted = action_index(2, 4);
+    let table_for = |c: &aspl_soccer::logic::config::SimConfig| {
+        let mut p = TeamPolicy::new(TeamKind::Aspl, 3, c.state.states(), &c.learning).unwrap();
+        let mut values = [0.0; SUBSPACE];
+        let mut counts = [0; SUBSPACE];
+        values[trusted] = 0.9;
+        counts[trusted] = 1000;
+        for t in &mut p.tables {
+            for r in (dash..t.rows()).step_by(8) {
+                t.set_row(r, &values, &counts);
+            }
+        }
+        p
+    };
+    // The actions the three blue robots play at Dash-to-Ball and at every other level over
+    // 400 frozen cycles, leaving out the cycles of a kick-off (whose placeholder is no one's).
+    let play = |fixed: Vec<Level>| {
+        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Scripted, 400, 5);
+        c.learning.fixed_levels = fixed;
+        let p = table_for(&c);
+        let mut s = Session::new(c, PerTeam::new(Some(p), None), Learning::frozen()).unwrap();
+        let (mut at_dash, mut elsewhere) = (Vec::new(), Vec::new());
+        let mut trials = 0;
+        for _ in 0..400 {
+            s.run_cycle();
+            if s.clock().trials != trials {
+                trials = s.clock().trials;
+                continue;
+            }
+            for number in 1..=3 {
+                let i = s
+                    .inspect(RobotId {
+                        team: Team::Blue,
+                        number,
+                    })
+                    .unwrap();
+                if i.level == Level::DashToBall {
+                    at_dash.push(i.action);
+                } else {
+                    elsewhere.push(i.action);
+                }
+            }
+        }
+        (at_dash, elsewhere)
+    };
+    let (played, others) = play(Vec::new());
+    assert!(played.len() > 20, "{} Dash-to-Ball decisions", played.len());
+    assert!(played.iter().all(|&a| a == trusted), "{played:?}");
+    assert!(others.iter().all(|&a| a == NEUTRAL_ACTION));
+    let (knocked, others) = play(vec![Level::DashToBall]);
+    assert!(
+        knocked.len() > 20,
+        "{} Dash-to-Ball decisions",
+        knocked.len()
+    );
+    assert!(knocked.iter().all(|&a| a == NEUTRAL_ACTION), "{knocked:?}");
+    assert!(others.iter().all(|&a| a == NEUTRAL_ACTION));
+    // Knocking out another level leaves Dash-to-Ball's table in play.
+    let (played, _) = play(vec![Level::Search, Level::KickToGoal]);
+    assert!(!played.is_empty() && played.iter().all(|&a| a == trusted));
+
+    // Training: the knocked-out levels' rows take no update; the others' do. The option is
+    // written only when set, and reads back.
+    let fixed = [Level::DashToBall, Level::Search];
+    let (c, trained) = train_two_games(|l| l.fixed_levels = fixed.to_vec());
+    let (plain_config, plain) = train_two_games(|_| {});
+    assert!(!plain_config.to_ron().contains("fixed_levels"));
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&c.to_ron()).unwrap();
+    assert_eq!(back.learning.fixed_levels, fixed);
+    let updates = |p: &TeamPolicy, level: Level| -> u64 {
+        let t = &p.tables[0];
+        (level.index()..t.rows())
+            .step_by(8)
+            .flat_map(|r| t.counts(r).iter().map(|&n| u64::from(n)))
+            .sum()
+    };
+    let (k, p) = (
+        trained[Team::Blue].as_ref().unwrap(),
+        plain[Team::Blue].as_ref().unwrap(),
+    );
+    for level in fixed {
+        assert_eq!(updates(k, level), 0, "{level:?}");
+        assert!(
+            updates(p, level) > 0,
+            "{level:?} learns nothing in the plain run"
+        );
+    }
+    let learned: u64 = Level::ALL
+        .iter()
+        .filter(|l| !fixed.contains(l))
+        .map(|&l| updates(k, l))
+        .sum();
+    assert!(learned > 0);
+    // A level named twice is an error that names it.
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+    c.learning.fixed_levels = vec![Level::Pass, Level::Search, Level::Pass];
+    let e = c.validate().unwrap_err().to_string();
+    assert!(e.contains("fixed_levels") && e.contains("Pass"), "{e}");
+}

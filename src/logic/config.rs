@@ -657,6 +657,12 @@ impl SimConfig {
             }
             None => {}
         }
+        if let Some(level) = l.fixed_levels_twice() {
+            return Err(ConfigError::Parse(format!(
+                "`learning.fixed_levels` names {level:?} more than once (each level may be \
+                 named once)"
+            )));
+        }
         check(
             "learning.greedy_pessimism",
             l.greedy_pessimism,

@@ -113,6 +113,14 @@ pub struct LearnConfig {
     /// Levels whose neutral parameters differ from offset 0, force ¾ F_max (SPEC 6); empty
     /// is the specification's reading. Used to measure what a level's subspace can move.
     pub neutral_actions: Vec<NeutralAction>,
+    /// Levels an ASPL robot always plays at their neutral parameters, learner or not, and
+    /// never learns: a level knocked out. Their decisions draw nothing and enter no history,
+    /// so a trial's backup steps from the decision before one to the decision after it, and
+    /// their rows keep what they hold (a loaded policy's rows of these levels are kept and
+    /// saved, but not played). Empty is the method: every level learns. It exists to measure
+    /// what each level's learning adds (ABLATIONS round 38).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub fixed_levels: Vec<Level>,
     /// How an ASPL row leans on its level's experience in other states: k pseudo-trials. An
     /// action tried n times in this row is valued `w·Q + (1 − w)·Q̄` with `w = n / (n + k)`,
     /// where Q̄ is the count-weighted mean of that action over every tried row of the level
@@ -190,6 +198,7 @@ impl Default for LearnConfig {
             aspl_table: AsplTable::SharedAllHistories,
             first_visit: false,
             neutral_actions: Vec::new(),
+            fixed_levels: Vec::new(),
             level_backoff: 0.0,
             row_baseline: RowBaseline::Off,
             progress_reward: 0.0,
@@ -206,6 +215,21 @@ impl LearnConfig {
             n[o.level.index()] = action_index(o.offset, o.force);
         }
         n
+    }
+
+    /// Whether each level, by [`Level::index`], is knocked out (`fixed_levels`).
+    pub fn fixed_by_level(&self) -> [bool; LEVELS] {
+        let mut f = [false; LEVELS];
+        for l in &self.fixed_levels {
+            f[l.index()] = true;
+        }
+        f
+    }
+
+    /// A level `fixed_levels` names more than once, if any.
+    pub fn fixed_levels_twice(&self) -> Option<Level> {
+        let f = &self.fixed_levels;
+        (0..f.len()).find(|&i| f[..i].contains(&f[i])).map(|i| f[i])
     }
 
     /// What is wrong with `neutral_actions`, if anything: an index out of range or a level

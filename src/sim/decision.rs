@@ -146,6 +146,7 @@ fn choose_actions(
     let pessimism = config.learning.greedy_pessimism;
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     let neutral = config.learning.neutral_by_level();
+    let fixed = config.learning.fixed_by_level();
     for (robot, perception, field, mut level, mut chosen, mut learner, mut rng, external) in
         &mut robots
     {
@@ -203,19 +204,24 @@ fn choose_actions(
                 let row = row_of(kind, s, level.0).row;
                 // Unseen states and actions fall back to the level's neutral parameters.
                 let n = neutral[level.0.index()];
-                let a = choose_in_row(
-                    table,
-                    row,
-                    learning,
-                    all_histories && control.learning[team],
-                    beta,
-                    pessimism,
-                    Some(n),
-                    ball_progress(&perception.0),
-                    &mut rng.0,
-                    &mut scratch,
-                    &mut learner.history,
-                )
+                // A knocked-out level (`learning.fixed_levels`) plays them always.
+                let a = if fixed[level.0.index()] {
+                    None
+                } else {
+                    choose_in_row(
+                        table,
+                        row,
+                        learning,
+                        all_histories && control.learning[team],
+                        beta,
+                        pessimism,
+                        Some(n),
+                        ball_progress(&perception.0),
+                        &mut rng.0,
+                        &mut scratch,
+                        &mut learner.history,
+                    )
+                }
                 .unwrap_or(n);
                 (level.0, a)
             }
