@@ -679,8 +679,15 @@ fn read_checkpoint(
     }
     let text = crate::files::read_text(&path)?;
     let bad = |why: String| RunError::Invalid(format!("{}: {why}", path.display()));
-    let mut k: Checkpoint =
-        serde_json::from_str(&text).map_err(|e| bad(format!("not a valid checkpoint: {e}")))?;
+    let invalid = |e: serde_json::Error| bad(format!("not a valid checkpoint: {e}"));
+    // Read once as JSON: the fields a checkpoint was written with tell its build (below).
+    let written: serde_json::Value = serde_json::from_str(&text).map_err(invalid)?;
+    // Every build writes `rule.keeper_in_goal`; a checkpoint without it comes from a build
+    // before docs/ABLATIONS.md round 36, whose Search drove to the kick-off spots whatever
+    // `rule.home_follows_ball` said (and kept the keeper in goal, which the missing field
+    // reads as). It continues with the homes it played, so it resumes to its own bits.
+    let before_homes = written.pointer("/config/rule/keeper_in_goal").is_none();
+    let mut k: Checkpoint = serde_json::from_value(written).map_err(invalid)?;
     if k.format != CHECKPOINT_FORMAT || k.version != CHECKPOINT_VERSION {
         return Err(bad(format!(
             "format {} version {}; this build reads {CHECKPOINT_FORMAT} version {CHECKPOINT_VERSION}",
@@ -695,13 +702,7 @@ fn read_checkpoint(
             k.reports.len()
         )));
     }
-    // Every build writes `rule.keeper_in_goal`; a checkpoint without it comes from a build
-    // before docs/ABLATIONS.md round 36, whose Search drove to the kick-off spots whatever
-    // `rule.home_follows_ball` said (and kept the keeper in goal, which the missing field
-    // reads as). It continues with the homes it played, so it resumes to its own bits.
-    let written = serde_json::from_str::<serde_json::Value>(&text)
-        .map_err(|e| bad(format!("not a valid checkpoint: {e}")))?;
-    if written.pointer("/config/rule/keeper_in_goal").is_none() {
+    if before_homes {
         k.config.rule.home_follows_ball = 0.0;
     }
     let o = RunOptions {

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::action::{Noise, RobotParams};
-use super::aspl::{LEVELS, RuleConfig};
+use super::aspl::{LEVELS, Level, RuleConfig};
 use super::attempts::MetricRules;
 use super::discretize::StateEncoding;
 use super::field::PotentialWeights;
@@ -641,6 +641,13 @@ impl SimConfig {
             false,
             false,
         )?;
+        // Each level may be named once in a per-level list.
+        let twice = |field: &str, level: Level| {
+            ConfigError::Parse(format!(
+                "`learning.{field}` names {level:?} more than once (each level may be named \
+                 once)"
+            ))
+        };
         match l.neutral_actions_problem() {
             Some(NeutralProblem::OutOfRange(entry)) => {
                 return Err(out_of_range(
@@ -649,19 +656,11 @@ impl SimConfig {
                     "offset and force must each be 0 to 4 (indices into DP and FP)",
                 ));
             }
-            Some(NeutralProblem::Twice(level)) => {
-                return Err(ConfigError::Parse(format!(
-                    "`learning.neutral_actions` names {level:?} more than once (each level \
-                     may be named once)"
-                )));
-            }
+            Some(NeutralProblem::Twice(level)) => return Err(twice("neutral_actions", level)),
             None => {}
         }
         if let Some(level) = l.fixed_levels_twice() {
-            return Err(ConfigError::Parse(format!(
-                "`learning.fixed_levels` names {level:?} more than once (each level may be \
-                 named once)"
-            )));
+            return Err(twice("fixed_levels", level));
         }
         check(
             "learning.greedy_pessimism",

@@ -228,26 +228,33 @@ impl LearnConfig {
 
     /// A level `fixed_levels` names more than once, if any.
     pub fn fixed_levels_twice(&self) -> Option<Level> {
-        let f = &self.fixed_levels;
-        (0..f.len()).find(|&i| f[..i].contains(&f[i])).map(|i| f[i])
+        level_named_twice(self.fixed_levels.iter().copied())
     }
 
     /// What is wrong with `neutral_actions`, if anything: an index out of range or a level
     /// named twice.
     pub fn neutral_actions_problem(&self) -> Option<NeutralProblem> {
-        for (i, o) in self.neutral_actions.iter().enumerate() {
-            if o.offset >= DIRECTIONS || o.force >= FORCES {
-                return Some(NeutralProblem::OutOfRange(format!(
-                    "(level: {:?}, offset: {}, force: {})",
-                    o.level, o.offset, o.force
-                )));
-            }
-            if self.neutral_actions[..i].iter().any(|p| p.level == o.level) {
-                return Some(NeutralProblem::Twice(o.level));
-            }
+        if let Some(o) = self
+            .neutral_actions
+            .iter()
+            .find(|o| o.offset >= DIRECTIONS || o.force >= FORCES)
+        {
+            return Some(NeutralProblem::OutOfRange(format!(
+                "(level: {:?}, offset: {}, force: {})",
+                o.level, o.offset, o.force
+            )));
         }
-        None
+        level_named_twice(self.neutral_actions.iter().map(|o| o.level)).map(NeutralProblem::Twice)
     }
+}
+
+/// The first level that `levels` names a second time, if any (a per-level list of the
+/// config names each level once).
+fn level_named_twice(levels: impl IntoIterator<Item = Level>) -> Option<Level> {
+    let mut seen = [false; LEVELS];
+    levels
+        .into_iter()
+        .find(|l| std::mem::replace(&mut seen[l.index()], true))
 }
 
 /// Why a config's `learning.neutral_actions` cannot be used.
