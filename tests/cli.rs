@@ -307,6 +307,14 @@ fn bad_configs_are_named() {
             "(learning: (progress_reward: -0.5))",
             &["learning.progress_reward", "[0, 10]"],
         ),
+        (
+            "(learning: (progress_levels: [Dribble, Pass, Dribble]))",
+            &["learning.progress_levels", "Dribble", "more than once"],
+        ),
+        (
+            "(learning: (progress_window: 200000))",
+            &["learning.progress_window", "200000"],
+        ),
     ];
     for (i, (text, needles)) in cases.iter().enumerate() {
         let path = dir.path().join(format!("bad{i}.ron"));

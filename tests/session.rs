@@ -493,6 +493,66 @@ fn a_progress_reward_trains_other_tables_and_is_written_only_when_on() {
     assert_eq!(again, shaped);
 }
 
+/// `learning.progress_levels` and `learning.progress_window` (ABLATIONS round 39) reach the
+/// backup through each history entry's level and cycle, at both kinds of learning team.
+#[test]
+fn a_progress_reward_confined_to_levels_and_a_window_trains_other_tables() {
+    use aspl_soccer::logic::aspl::Level;
+    let ball = [
+        Level::KickToGoal,
+        Level::KickAway,
+        Level::Dribble,
+        Level::Pass,
+    ];
+    let run = |levels: &[Level], window: u32| {
+        train_two_games(|l| {
+            l.progress_reward = 1.0;
+            l.progress_levels = levels.to_vec();
+            l.progress_window = window;
+        })
+    };
+    let (every_config, every) = run(&[], 0);
+    // Naming all eight levels is the empty list.
+    assert_eq!(run(&Level::ALL, 0).1, every);
+    // The ball levels alone, and a window, each credit other returns at both teams: a pure-Q
+    // decision's level is its action's, an ASPL robot's its level from the rule.
+    let (config, confined) = run(&ball, 0);
+    let (_, windowed) = run(&[], 20);
+    let (_, plain) = train_two_games(|_| {});
+    for team in Team::BOTH {
+        let table = |p: &PerTeam<Option<aspl_soccer::logic::policy::TeamPolicy>>| {
+            p[team].as_ref().unwrap().tables[0].clone()
+        };
+        let differs = |a: &aspl_soccer::logic::qlearning::QTable,
+                       b: &aspl_soccer::logic::qlearning::QTable| {
+            (0..a.rows()).any(|r| a.row(r) != b.row(r))
+        };
+        let (e, c, w, p) = (
+            table(&every),
+            table(&confined),
+            table(&windowed),
+            table(&plain),
+        );
+        assert!(
+            differs(&c, &e),
+            "{team:?}: the ball levels alone = every level"
+        );
+        assert!(
+            differs(&c, &p),
+            "{team:?}: the ball levels alone = no reward"
+        );
+        assert!(differs(&w, &e), "{team:?}: a window of 20 cycles = none");
+    }
+    // The options are written only when set, and read back.
+    let text = every_config.to_ron();
+    assert!(!text.contains("progress_levels") && !text.contains("progress_window"));
+    let text = config.to_ron();
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&text).unwrap();
+    assert_eq!(back.learning.progress_levels, ball.to_vec(), "{text}");
+    // Still one seed, one result.
+    assert_eq!(run(&ball, 0).1, confined);
+}
+
 /// Search takes a robot to the home it perceives: a field player's formation spot moved along
 /// the pitch with the ball (`rule.home_follows_ball`), and the keeper's guard spot between the
 /// ball and its goal, or its kick-off spot with `rule.keeper_in_goal`. (Before

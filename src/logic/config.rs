@@ -686,6 +686,16 @@ impl SimConfig {
             false,
             false,
         )?;
+        if let Some(level) = l.progress_levels_twice() {
+            return Err(twice("progress_levels", level));
+        }
+        if l.progress_window > 100_000 {
+            return Err(out_of_range(
+                "learning.progress_window",
+                l.progress_window,
+                "must be 0 to 100000 decision cycles",
+            ));
+        }
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         let m = &self.metrics;
         check("metrics.shot_zone", m.shot_zone, 0.0, 2.0, true, false)?;

@@ -141,6 +141,18 @@ pub struct LearnConfig {
     /// [`ball_progress`]: crate::logic::field::ball_progress
     #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
     pub progress_reward: f32,
+    /// The levels whose decisions earn `progress_reward` (a pure-Q decision's level is its
+    /// action's). Empty: every level (round 35's reading). A diagnostic reading, like the
+    /// reward itself (ABLATIONS round 39).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub progress_levels: Vec<Level>,
+    /// How long the ball's progress is measured after a decision, in decision cycles. 0:
+    /// until the robot's next decision (round 35's reading). W > 0: until the robot's first
+    /// later decision made at least W cycles after it, or its last decision of the trial if
+    /// none is, so a kick is credited with where the ball went over about W cycles, not with
+    /// its first 100 ms.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub progress_window: u32,
 }
 
 /// `learning.row_baseline`: each row learns a baseline b, the running average of every
@@ -202,6 +214,8 @@ impl Default for LearnConfig {
             level_backoff: 0.0,
             row_baseline: RowBaseline::Off,
             progress_reward: 0.0,
+            progress_levels: Vec::new(),
+            progress_window: 0,
         }
     }
 }
@@ -224,6 +238,24 @@ impl LearnConfig {
             f[l.index()] = true;
         }
         f
+    }
+
+    /// Which levels' decisions earn the progress reward, by [`Level::index`]: every level
+    /// when `progress_levels` is empty.
+    pub fn progress_by_level(&self) -> [bool; LEVELS] {
+        if self.progress_levels.is_empty() {
+            return [true; LEVELS];
+        }
+        let mut f = [false; LEVELS];
+        for l in &self.progress_levels {
+            f[l.index()] = true;
+        }
+        f
+    }
+
+    /// A level `progress_levels` names more than once, if any.
+    pub fn progress_levels_twice(&self) -> Option<Level> {
+        level_named_twice(self.progress_levels.iter().copied())
     }
 
     /// A level `fixed_levels` names more than once, if any.
@@ -589,6 +621,12 @@ pub struct HistoryEntry {
     /// The ball's progress towards the opponents' goal when the entry was made
     /// ([`crate::logic::field::ball_progress`]); read only with `learning.progress_reward`.
     pub progress: f32,
+    /// The level of the decision ([`Level::index`]; a pure-Q decision's is its action's);
+    /// read only with `learning.progress_levels`.
+    pub level: u8,
+    /// The decision cycle of the game it was made in; read only with
+    /// `learning.progress_window`.
+    pub cycle: u32,
 }
 
 /// The history list H(p) of one robot, keeping the newest `h_max` entries (equation 3:
@@ -654,19 +692,38 @@ impl History {
 /// With `progress_reward` w > 0, every entry but the last also earns `w · (p(t+1) − p(t))`,
 /// the ball's progress until the next entry: `Q_new(t) = w (p(t+1) − p(t)) + γ (λ Q_new(t+1)
 /// + (1 − λ) v(i(t+1)))`. The last entry's target stays `R(t_e)`.
+///
+/// With `progress_levels` only the entries of those levels earn it; with `progress_window`
+/// W > 0 the progress is measured until the first later entry made at least W cycles after
+/// the entry (the last entry if none is) instead of until the next one.
 pub fn backup(table: &mut QTable, history: &History, reward: f32, cfg: &LearnConfig) {
     let (alpha, gamma, lambda) = (cfg.alpha, cfg.gamma, cfg.lambda);
     let w = cfg.progress_reward;
+    let earns = cfg.progress_by_level();
+    let window = cfg.progress_window;
     let mut target = reward;
     let mut next_v = 0.0;
     let mut next_progress = 0.0;
     let n = history.len();
+    // With a window: the index (from the oldest) of the entry the progress is read at. Cycles
+    // rise along the list, so it only moves back as the walk does.
+    let mut until = n.saturating_sub(1);
     for (k, e) in history.entries().rev().enumerate() {
         if k > 0 {
             target = gamma * (lambda * target + (1.0 - lambda) * next_v);
             // Only when on: adding 0.0 could turn a -0.0 into 0.0 and change a file's bits.
-            if w != 0.0 {
-                target += w * (next_progress - e.progress);
+            if w != 0.0 && earns[usize::from(e.level)] {
+                let later = if window == 0 {
+                    next_progress
+                } else {
+                    let i = n - 1 - k;
+                    let due = e.cycle.saturating_add(window);
+                    while until > i + 1 && history.entries[until - 1].cycle >= due {
+                        until -= 1;
+                    }
+                    history.entries[until].progress
+                };
+                target += w * (later - e.progress);
             }
         }
         // Entry index from the oldest: an earlier entry with the same row and action takes
@@ -861,6 +918,8 @@ mod tests {
                 action,
                 v,
                 progress: 0.0,
+                level: 0,
+                cycle: 0,
             });
         }
         h
@@ -914,6 +973,8 @@ mod tests {
                 action: 0,
                 v: 0.0,
                 progress,
+                level: 0,
+                cycle: 0,
             });
         }
         let plain = cfg(1.0, 0.5, 1.0, false);
@@ -931,6 +992,55 @@ mod tests {
         let mut p = QTable::new(3, 1);
         backup(&mut p, &h, -1.0, &plain);
         assert!(close(p.row(1)[0], -0.5) && close(p.row(0)[0], -0.25));
+    }
+
+    #[test]
+    fn progress_levels_and_window_choose_which_entries_earn_the_progress_and_until_when() {
+        // Four entries in four rows (oldest first): (level, cycle, progress); a scored goal.
+        let mut h = History::new(10);
+        let entries = [
+            (Level::KickAway, 0, 0.2),
+            (Level::DashToBall, 1, 0.5),
+            (Level::DashToBall, 5, 0.6),
+            (Level::Search, 12, 0.9),
+        ];
+        for (row, (level, cycle, progress)) in entries.into_iter().enumerate() {
+            h.push(HistoryEntry {
+                row: row as u32,
+                action: 0,
+                v: 0.0,
+                progress,
+                level: level.index() as u8,
+                cycle,
+            });
+        }
+        let targets = |levels: &[Level], window: u32| {
+            let c = LearnConfig {
+                progress_reward: 2.0,
+                progress_levels: levels.to_vec(),
+                progress_window: window,
+                ..cfg(1.0, 0.5, 1.0, false)
+            };
+            let mut t = QTable::new(4, 1);
+            backup(&mut t, &h, 1.0, &c);
+            (0..4).map(|r| t.row(r)[0]).collect::<Vec<_>>()
+        };
+        let near = |a: &[f32], b: &[f32]| a.iter().zip(b).all(|(x, y)| close(*x, *y));
+        // Kick-Away alone earns, until the next entry: t0 = 2 (0.5 − 0.2) + 0.5 · 0.25.
+        let t = targets(&[Level::KickAway], 0);
+        assert!(near(&t, &[0.725, 0.25, 0.5, 1.0]), "{t:?}");
+        // ... or until the first entry 10 cycles on (cycle 12): 2 (0.9 − 0.2) + 0.125.
+        let t = targets(&[Level::KickAway], 10);
+        assert!(near(&t, &[1.525, 0.25, 0.5, 1.0]), "{t:?}");
+        // Every level, 4 cycles: t2 reads t3 (12 ≥ 9), t1 and t0 read t2 (5 ≥ 5, 5 ≥ 4).
+        let t = targets(&[], 4);
+        assert!(near(&t, &[1.175, 0.75, 1.1, 1.0]), "{t:?}");
+        // A window no later entry reaches reads the last one.
+        let t = targets(&[], 100);
+        assert!(near(&t, &[2.075, 1.35, 1.1, 1.0]), "{t:?}");
+        // Every level and no window is round 35's reward: each entry until the next.
+        let t = targets(&[], 0);
+        assert!(near(&t, &[0.975, 0.75, 1.1, 1.0]), "{t:?}");
     }
 
     #[test]
@@ -984,6 +1094,8 @@ mod tests {
                 action: 0,
                 v: 0.0,
                 progress: 0.0,
+                level: 0,
+                cycle: 0,
             });
         }
         let rows: Vec<u32> = h.entries().map(|e| e.row).collect();
@@ -1122,6 +1234,8 @@ mod tests {
             action: 1,
             v: 0.0,
             progress: 0.0,
+            level: 0,
+            cycle: 0,
         });
         backup(&mut t, &h, 1.0, &cfg(0.1, 0.9, 0.9, false));
         assert_eq!(t.baseline(0).1, 5);

@@ -45,7 +45,7 @@ fn choose_in_row(
     beta: f32,
     pessimism: f32,
     default: Option<usize>,
-    progress: f32,
+    at: DecisionAt,
     rng: &mut ChaCha8Rng,
     scratch: &mut Scratch,
     history: &mut History,
@@ -53,12 +53,7 @@ fn choose_in_row(
     if !learning {
         let a = greedy_backed_off(table, row, default, pessimism);
         if record_greedy && let Some(u) = a {
-            history.push(HistoryEntry {
-                row: row as u32,
-                action: u as u16,
-                v: table.max(row),
-                progress,
-            });
+            history.push(at.entry(table, row, u));
         }
         return a;
     }
@@ -78,13 +73,35 @@ fn choose_in_row(
             &mut scratch.weights,
         )
     };
-    history.push(HistoryEntry {
-        row: row as u32,
-        action: u as u16,
-        v: table.max(row),
-        progress,
-    });
+    history.push(at.entry(table, row, u));
     Some(u)
+}
+
+/// What a history entry records of the moment of a decision besides its row and action.
+#[derive(Clone, Copy)]
+struct DecisionAt {
+    /// The ball's progress towards the opponents' goal.
+    progress: f32,
+    /// The ASPL level from ε; `None` for a pure-Q robot, whose level is its action's.
+    level: Option<Level>,
+    /// The decision cycle of the game.
+    cycle: u32,
+}
+
+impl DecisionAt {
+    fn entry(self, table: &QTable, row: usize, u: usize) -> HistoryEntry {
+        let level = self
+            .level
+            .unwrap_or_else(|| Level::from_index(u / SUBSPACE));
+        HistoryEntry {
+            row: row as u32,
+            action: u as u16,
+            v: table.max(row),
+            progress: self.progress,
+            level: level.index() as u8,
+            cycle: self.cycle,
+        }
+    }
 }
 
 /// Buffers the choice reuses between calls, so the hot path does not allocate.
@@ -216,7 +233,11 @@ fn choose_actions(
                         beta,
                         pessimism,
                         Some(n),
-                        ball_progress(&perception.0),
+                        DecisionAt {
+                            progress: ball_progress(&perception.0),
+                            level: Some(level.0),
+                            cycle: state.cycle,
+                        },
                         &mut rng.0,
                         &mut scratch,
                         &mut learner.history,
@@ -237,7 +258,11 @@ fn choose_actions(
                     beta,
                     pessimism,
                     None,
-                    ball_progress(&perception.0),
+                    DecisionAt {
+                        progress: ball_progress(&perception.0),
+                        level: None,
+                        cycle: state.cycle,
+                    },
                     &mut rng.0,
                     &mut scratch,
                     &mut learner.history,
