@@ -278,6 +278,45 @@ fn training_plays_the_configs_sparring_games_with_stand_ins() {
     assert_eq!(games, PerTeam::new(3, 3));
 }
 
+/// One frozen decision of a blue robot: its cycle, number, level and action.
+struct Decision {
+    cycle: u32,
+    number: u8,
+    level: aspl_soccer::logic::aspl::Level,
+    action: usize,
+}
+
+/// Every blue robot's decision over `cycles` cycles, leaving out each cycle a trial ended in
+/// (a goal's kick-off puts back a placeholder choice that is no one's: it is not held), and
+/// the number of those kick-offs.
+fn blue_decisions(s: &mut Session, cycles: u32) -> (Vec<Decision>, u32) {
+    let robots = s.config().team(Team::Blue).size as u8;
+    let (mut decisions, mut trials, mut kick_offs) = (Vec::new(), 0, 0);
+    for cycle in 0..cycles {
+        s.run_cycle();
+        if s.clock().trials != trials {
+            trials = s.clock().trials;
+            kick_offs += 1;
+            continue;
+        }
+        for number in 1..=robots {
+            let i = s
+                .inspect(RobotId {
+                    team: Team::Blue,
+                    number,
+                })
+                .unwrap();
+            decisions.push(Decision {
+                cycle,
+                number,
+                level: i.level,
+                action: i.action,
+            });
+        }
+    }
+    (decisions, kick_offs)
+}
+
 #[test]
 fn with_a_level_backoff_untried_states_play_what_their_level_found_best() {
     use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, action_index};
@@ -301,23 +340,10 @@ fn with_a_level_backoff_untried_states_play_what_their_level_found_best() {
         p.tables[0].refresh_means();
         let mut s = Session::new(c, PerTeam::new(Some(p), None), Learning::frozen()).unwrap();
         let mut played = std::collections::BTreeMap::new();
-        let mut trials = 0;
-        for _ in 0..300 {
-            s.run_cycle();
-            if s.clock().trials != trials {
-                trials = s.clock().trials;
-                continue;
-            }
-            for n in 1..=3 {
-                let i = s.inspect(RobotId {
-                    team: Team::Blue,
-                    number: n,
-                });
-                let i = i.unwrap();
-                *played
-                    .entry((i.level, i.action == best(i.level)))
-                    .or_insert(0) += 1;
-            }
+        for d in blue_decisions(&mut s, 300).0 {
+            *played
+                .entry((d.level, d.action == best(d.level)))
+                .or_insert(0) += 1;
         }
         played
     };
@@ -369,31 +395,17 @@ fn a_levels_neutral_action_is_what_untried_states_play() {
     // Frozen and untrained, every decision is its level's neutral action, from the first
     // cycle after the kick-off on (whose placeholder choice is no one's: it is not held).
     let mut seen = std::collections::BTreeSet::new();
-    let mut trials = 0;
-    let mut kick_offs = 0;
-    for c in 0..300 {
-        s.run_cycle();
-        // A goal's kick-off puts the placeholder back at the end of its cycle.
-        let now = s.clock().trials;
-        if now != trials {
-            trials = now;
-            kick_offs += 1;
-            continue;
-        }
-        for n in 1..=3 {
-            let id = RobotId {
-                team: Team::Blue,
-                number: n,
-            };
-            let i = s.inspect(id).unwrap();
-            assert_eq!(
-                i.action,
-                expected(i.level),
-                "{:?}, cycle {c}, robot {n}",
-                i.level
-            );
-            seen.insert(i.level);
-        }
+    let (decisions, kick_offs) = blue_decisions(&mut s, 300);
+    for d in decisions {
+        assert_eq!(
+            d.action,
+            expected(d.level),
+            "{:?}, cycle {}, robot {}",
+            d.level,
+            d.cycle,
+            d.number
+        );
+        seen.insert(d.level);
     }
     assert!(
         seen.contains(&Level::Search) && seen.len() >= 3,
@@ -645,29 +657,12 @@ fn a_knocked_out_level_plays_its_neutral_action_and_learns_nothing() {
         c.learning.fixed_levels = fixed;
         let p = table_for(&c);
         let mut s = Session::new(c, PerTeam::new(Some(p), None), Learning::frozen()).unwrap();
-        let (mut at_dash, mut elsewhere) = (Vec::new(), Vec::new());
-        let mut trials = 0;
-        for _ in 0..400 {
-            s.run_cycle();
-            if s.clock().trials != trials {
-                trials = s.clock().trials;
-                continue;
-            }
-            for number in 1..=3 {
-                let i = s
-                    .inspect(RobotId {
-                        team: Team::Blue,
-                        number,
-                    })
-                    .unwrap();
-                if i.level == Level::DashToBall {
-                    at_dash.push(i.action);
-                } else {
-                    elsewhere.push(i.action);
-                }
-            }
-        }
-        (at_dash, elsewhere)
+        let (at_dash, elsewhere): (Vec<_>, Vec<_>) = blue_decisions(&mut s, 400)
+            .0
+            .into_iter()
+            .partition(|d| d.level == Level::DashToBall);
+        let actions = |ds: Vec<Decision>| ds.into_iter().map(|d| d.action).collect::<Vec<_>>();
+        (actions(at_dash), actions(elsewhere))
     };
     let (played, others) = play(Vec::new());
     assert!(played.len() > 20, "{} Dash-to-Ball decisions", played.len());

@@ -233,11 +233,7 @@ impl LearnConfig {
 
     /// Whether each level, by [`Level::index`], is knocked out (`fixed_levels`).
     pub fn fixed_by_level(&self) -> [bool; LEVELS] {
-        let mut f = [false; LEVELS];
-        for l in &self.fixed_levels {
-            f[l.index()] = true;
-        }
-        f
+        level_mask(&self.fixed_levels)
     }
 
     /// Which levels' decisions earn the progress reward, by [`Level::index`]: every level
@@ -246,11 +242,7 @@ impl LearnConfig {
         if self.progress_levels.is_empty() {
             return [true; LEVELS];
         }
-        let mut f = [false; LEVELS];
-        for l in &self.progress_levels {
-            f[l.index()] = true;
-        }
-        f
+        level_mask(&self.progress_levels)
     }
 
     /// A level `progress_levels` names more than once, if any.
@@ -278,6 +270,15 @@ impl LearnConfig {
         }
         level_named_twice(self.neutral_actions.iter().map(|o| o.level)).map(NeutralProblem::Twice)
     }
+}
+
+/// Whether each level, by [`Level::index`], is in `levels` (a per-level list of the config).
+fn level_mask(levels: &[Level]) -> [bool; LEVELS] {
+    let mut f = [false; LEVELS];
+    for l in levels {
+        f[l.index()] = true;
+    }
+    f
 }
 
 /// The first level that `levels` names a second time, if any (a per-level list of the
