@@ -139,7 +139,13 @@ pub fn load_config(path: &Path) -> Result<SimConfig, LoadError> {
 /// learning set-up must fit).
 pub fn parse_policy(text: &str, config: &SimConfig, team: Team) -> Result<TeamPolicy, PolicyError> {
     let t = config.team(team);
-    TeamPolicy::from_json(text, t.kind, t.size, &config.state, &config.learning)
+    TeamPolicy::from_json(
+        text,
+        t.kind,
+        t.size,
+        &config.state,
+        config.learning_for(t.kind),
+    )
 }
 
 /// The team kind a policy file (gzipped or not) was trained as (`aspl` or `q`).

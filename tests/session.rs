@@ -417,6 +417,56 @@ fn a_levels_neutral_action_is_what_untried_states_play() {
     );
 }
 
+/// `learning.greedy_count_cap` caps the trials greedy play's doubt counts: a well-tried
+/// Dash-to-Ball action 0.09 above the neutral prior is played with no cap (its doubt over
+/// 10,000 trials is 0.02) and loses to the neutral with a cap of 400 (doubt 0.1).
+#[test]
+fn a_count_cap_keeps_the_doubt_of_a_well_tried_estimate() {
+    use aspl_soccer::logic::aspl::{Level, NEUTRAL_ACTION, SUBSPACE, action_index};
+    use aspl_soccer::logic::policy::TeamPolicy;
+    let trusted = action_index(2, 4);
+    let play = |cap: u32| {
+        let mut c = common::config(3, TeamKind::Aspl, TeamKind::Scripted, 400, 5);
+        c.learning.greedy_count_cap = cap;
+        let mut p = TeamPolicy::new(TeamKind::Aspl, 3, c.state.states(), &c.learning).unwrap();
+        let prior = c.learning.neutral_prior;
+        let mut values = [0.0; SUBSPACE];
+        let mut counts = [0; SUBSPACE];
+        values[NEUTRAL_ACTION] = prior;
+        values[trusted] = prior + 0.09;
+        counts[trusted] = 10_000;
+        for t in &mut p.tables {
+            for r in (Level::DashToBall.index()..t.rows()).step_by(8) {
+                t.set_row(r, &values, &counts);
+            }
+        }
+        let mut s = Session::new(c, PerTeam::new(Some(p), None), Learning::frozen()).unwrap();
+        blue_decisions(&mut s, 400)
+            .0
+            .into_iter()
+            .filter(|d| d.level == Level::DashToBall)
+            .map(|d| d.action)
+            .collect::<Vec<_>>()
+    };
+    for cap in [0, 10_000, 1_000_000] {
+        let played = play(cap);
+        assert!(played.len() > 20, "cap {cap}: {} decisions", played.len());
+        assert!(
+            played.iter().all(|&a| a == trusted),
+            "cap {cap}: {played:?}"
+        );
+    }
+    let capped = play(400);
+    assert!(capped.len() > 20, "{} decisions", capped.len());
+    assert!(capped.iter().all(|&a| a == NEUTRAL_ACTION), "{capped:?}");
+    // Written only when set, and read back.
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+    assert!(!c.to_ron().contains("greedy_count_cap"));
+    c.learning.greedy_count_cap = 400;
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&c.to_ron()).unwrap();
+    assert_eq!(back.learning.greedy_count_cap, 400);
+}
+
 /// A 3 v 3 match of ASPL against pure Q (seed 9, 300 cycles a game), both learning, with
 /// `learning` changed by `set`, after two games: its config and its teams' policies.
 fn train_two_games(
@@ -431,6 +481,54 @@ fn train_two_games(
     s.play_game();
     s.play_game();
     (s.config().clone(), s.policies().clone())
+}
+
+/// `q_learning` gives pure-Q teams their own learning options: a pure-Q team learns by it
+/// exactly as it would by `learning` set to the same values, and an ASPL team ignores it.
+#[test]
+fn q_learning_gives_pure_q_its_own_learning_options() {
+    let own = LearnConfig {
+        gamma: 0.8,
+        hold_cycles: 5,
+        greedy_pessimism: 0.5,
+        ..LearnConfig::default()
+    };
+    let trained = |blue: TeamKind, set: &dyn Fn(&mut aspl_soccer::logic::config::SimConfig)| {
+        let mut c = common::config(3, blue, TeamKind::Scripted, 300, 9);
+        set(&mut c);
+        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
+        s.play_game();
+        s.play_game();
+        (
+            format!("{:?}", s.log()),
+            s.policies()[Team::Blue].clone().unwrap(),
+        )
+    };
+    let by_learning = trained(TeamKind::Q, &|c| c.learning = own.clone());
+    let by_q_learning = trained(TeamKind::Q, &|c| c.q_learning = Some(own.clone()));
+    let plain = trained(TeamKind::Q, &|_| {});
+    assert_eq!(by_q_learning, by_learning);
+    assert_ne!(
+        by_q_learning.1, plain.1,
+        "the options change pure Q's table"
+    );
+    let aspl_plain = trained(TeamKind::Aspl, &|_| {});
+    let aspl_q = trained(TeamKind::Aspl, &|c| c.q_learning = Some(own.clone()));
+    assert_eq!(aspl_q, aspl_plain, "ASPL learns by `learning`");
+    assert_ne!(
+        trained(TeamKind::Aspl, &|c| c.learning = own.clone()).1,
+        aspl_plain.1
+    );
+    // Written only when set, and read back; checked with its own name.
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+    assert!(!c.to_ron().contains("q_learning"));
+    c.q_learning = Some(own.clone());
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&c.to_ron()).unwrap();
+    assert_eq!(back.q_learning, Some(own));
+    let e = aspl_soccer::logic::config::SimConfig::from_ron("(q_learning: Some((alpha: 2.0)))")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("q_learning.alpha"), "{e}");
 }
 
 #[test]

@@ -175,8 +175,15 @@ pub struct SimConfig {
     pub rule: RuleConfig,
     /// How a robot's view becomes a discrete state.
     pub state: StateEncoding,
-    /// Learning hyper-parameters.
+    /// Learning hyper-parameters (of every team that learns, unless `q_learning` is set).
     pub learning: LearnConfig,
+    /// The learning hyper-parameters of pure-Q teams (`q`), when they are to differ from
+    /// `learning`'s: a whole [`LearnConfig`], so its fields not given take their defaults, not
+    /// `learning`'s. `None`: pure Q learns and plays by `learning`, as ASPL does. With it an
+    /// arm can change ASPL's learner and keep its opponent's (ABLATIONS round 40), or give
+    /// the baseline its own hyper-parameters.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub q_learning: Option<LearnConfig>,
     /// Referee rules.
     pub referee: RefereeConfig,
     /// What counts as a shot, a pass and a collision (Table 2).
@@ -251,6 +258,7 @@ impl Default for SimConfig {
             rule: RuleConfig::default(),
             state: StateEncoding::default(),
             learning: LearnConfig::default(),
+            q_learning: None,
             referee: RefereeConfig::default(),
             metrics: MetricRules::default(),
             sparring: None,
@@ -282,6 +290,115 @@ fn out_of_range(field: &str, value: impl fmt::Display, allowed: &str) -> ConfigE
         value: value.to_string(),
         allowed: allowed.to_string(),
     }
+}
+
+/// The checks of one [`LearnConfig`], its fields named `{at}.field` (`learning` or
+/// `q_learning`).
+fn validate_learning(l: &LearnConfig, at: &str) -> Result<(), ConfigError> {
+    check(&format!("{at}.alpha"), l.alpha, 0.0, 1.0, true, false)?;
+    check(&format!("{at}.gamma"), l.gamma, 0.0, 1.0, true, true)?;
+    check(&format!("{at}.lambda"), l.lambda, 0.0, 1.0, false, false)?;
+    if !(1..=100_000).contains(&l.h_max) {
+        return Err(out_of_range(
+            &format!("{at}.h_max"),
+            l.h_max,
+            "must be 1 to 100000",
+        ));
+    }
+    check(
+        &format!("{at}.beta_start"),
+        l.beta_start,
+        0.0,
+        1.0e4,
+        false,
+        false,
+    )?;
+    check(
+        &format!("{at}.beta_end"),
+        l.beta_end,
+        0.0,
+        1.0e4,
+        false,
+        false,
+    )?;
+    if l.phase_games == 0 {
+        return Err(out_of_range(
+            &format!("{at}.phase_games"),
+            0,
+            "must be at least 1",
+        ));
+    }
+    if l.hold_cycles == 0 {
+        return Err(out_of_range(
+            &format!("{at}.hold_cycles"),
+            0,
+            "must be at least 1",
+        ));
+    }
+    check(
+        &format!("{at}.neutral_prior"),
+        l.neutral_prior,
+        -1.0,
+        1.0,
+        false,
+        false,
+    )?;
+    // Each level may be named once in a per-level list.
+    let twice = |field: &str, level: Level| {
+        ConfigError::Parse(format!(
+            "`{at}.{field}` names {level:?} more than once (each level may be named \
+             once)"
+        ))
+    };
+    match l.neutral_actions_problem() {
+        Some(NeutralProblem::OutOfRange(entry)) => {
+            return Err(out_of_range(
+                &format!("{at}.neutral_actions"),
+                entry,
+                "offset and force must each be 0 to 4 (indices into DP and FP)",
+            ));
+        }
+        Some(NeutralProblem::Twice(level)) => return Err(twice("neutral_actions", level)),
+        None => {}
+    }
+    if let Some(level) = l.fixed_levels_twice() {
+        return Err(twice("fixed_levels", level));
+    }
+    check(
+        &format!("{at}.greedy_pessimism"),
+        l.greedy_pessimism,
+        0.0,
+        10.0,
+        false,
+        false,
+    )?;
+    check(
+        &format!("{at}.level_backoff"),
+        l.level_backoff,
+        0.0,
+        1.0e6,
+        false,
+        false,
+    )?;
+    check(
+        &format!("{at}.progress_reward"),
+        l.progress_reward,
+        0.0,
+        10.0,
+        false,
+        false,
+    )?;
+    if let Some(level) = l.progress_levels_twice() {
+        return Err(twice("progress_levels", level));
+    }
+    if l.progress_window > 100_000 {
+        return Err(out_of_range(
+            &format!("{at}.progress_window"),
+            l.progress_window,
+            "must be 0 to 100000 decision cycles",
+        ));
+    }
+    Ok(())
 }
 
 /// Checks `lo <= x <= hi` (with exclusive ends where asked) and finiteness.
@@ -356,6 +473,15 @@ impl SimConfig {
     pub fn to_ron(&self) -> String {
         ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
             .expect("a SimConfig always serializes")
+    }
+
+    /// The learning hyper-parameters a team of `kind` learns and plays by: `q_learning` for
+    /// pure Q when it is set, `learning` otherwise.
+    pub fn learning_for(&self, kind: TeamKind) -> &LearnConfig {
+        match (kind, &self.q_learning) {
+            (TeamKind::Q, Some(q)) => q,
+            _ => &self.learning,
+        }
     }
 
     /// The team config of `team`.
@@ -599,102 +725,9 @@ impl SimConfig {
                 "the encoding may have at most 500000 states",
             ));
         }
-        let l = &self.learning;
-        check("learning.alpha", l.alpha, 0.0, 1.0, true, false)?;
-        check("learning.gamma", l.gamma, 0.0, 1.0, true, true)?;
-        check("learning.lambda", l.lambda, 0.0, 1.0, false, false)?;
-        if !(1..=100_000).contains(&l.h_max) {
-            return Err(out_of_range(
-                "learning.h_max",
-                l.h_max,
-                "must be 1 to 100000",
-            ));
-        }
-        check(
-            "learning.beta_start",
-            l.beta_start,
-            0.0,
-            1.0e4,
-            false,
-            false,
-        )?;
-        check("learning.beta_end", l.beta_end, 0.0, 1.0e4, false, false)?;
-        if l.phase_games == 0 {
-            return Err(out_of_range(
-                "learning.phase_games",
-                0,
-                "must be at least 1",
-            ));
-        }
-        if l.hold_cycles == 0 {
-            return Err(out_of_range(
-                "learning.hold_cycles",
-                0,
-                "must be at least 1",
-            ));
-        }
-        check(
-            "learning.neutral_prior",
-            l.neutral_prior,
-            -1.0,
-            1.0,
-            false,
-            false,
-        )?;
-        // Each level may be named once in a per-level list.
-        let twice = |field: &str, level: Level| {
-            ConfigError::Parse(format!(
-                "`learning.{field}` names {level:?} more than once (each level may be named \
-                 once)"
-            ))
-        };
-        match l.neutral_actions_problem() {
-            Some(NeutralProblem::OutOfRange(entry)) => {
-                return Err(out_of_range(
-                    "learning.neutral_actions",
-                    entry,
-                    "offset and force must each be 0 to 4 (indices into DP and FP)",
-                ));
-            }
-            Some(NeutralProblem::Twice(level)) => return Err(twice("neutral_actions", level)),
-            None => {}
-        }
-        if let Some(level) = l.fixed_levels_twice() {
-            return Err(twice("fixed_levels", level));
-        }
-        check(
-            "learning.greedy_pessimism",
-            l.greedy_pessimism,
-            0.0,
-            10.0,
-            false,
-            false,
-        )?;
-        check(
-            "learning.level_backoff",
-            l.level_backoff,
-            0.0,
-            1.0e6,
-            false,
-            false,
-        )?;
-        check(
-            "learning.progress_reward",
-            l.progress_reward,
-            0.0,
-            10.0,
-            false,
-            false,
-        )?;
-        if let Some(level) = l.progress_levels_twice() {
-            return Err(twice("progress_levels", level));
-        }
-        if l.progress_window > 100_000 {
-            return Err(out_of_range(
-                "learning.progress_window",
-                l.progress_window,
-                "must be 0 to 100000 decision cycles",
-            ));
+        validate_learning(&self.learning, "learning")?;
+        if let Some(q) = &self.q_learning {
+            validate_learning(q, "q_learning")?;
         }
         positive("referee.stuck_ball_s", self.referee.stuck_ball_s)?;
         let m = &self.metrics;

@@ -91,6 +91,13 @@ pub struct LearnConfig {
     /// rarely tried actions: an action tried n times is ranked by `Q − pessimism / √n`.
     /// 0 is the plain argmax over the tried actions.
     pub greedy_pessimism: f32,
+    /// The most trials the greedy choice's doubt counts: an action tried n times is ranked
+    /// by `Q − greedy_pessimism / √min(n, cap)`. 0: no cap (`√n`). With the step
+    /// `max(α, 1/n)` an estimate is an average of about its last `(2 − α)/α` returns (399 at
+    /// α = 0.005), so its noise stops shrinking there, and an uncapped doubt treats an entry
+    /// updated 70,000 times as exact (ABLATIONS round 40).
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub greedy_count_cap: u32,
     /// Starting value of every ASPL row's neutral action (offset 0, force 3/4 F_max), 0 for
     /// the paper's all-zero start. A tried action must beat it to be played greedily, and
     /// the Boltzmann choice leans on it until the neutral action's own first update.
@@ -204,6 +211,7 @@ impl Default for LearnConfig {
             beta_end: 60.0,
             phase_games: 20,
             greedy_pessimism: 2.0,
+            greedy_count_cap: 0,
             neutral_prior: 0.1,
             fresh_v: false,
             hold_cycles: 30,
@@ -221,6 +229,14 @@ impl Default for LearnConfig {
 }
 
 impl LearnConfig {
+    /// How greedy play doubts an estimate (`greedy_pessimism`, `greedy_count_cap`).
+    pub fn pessimism(&self) -> Pessimism {
+        Pessimism {
+            weight: self.greedy_pessimism,
+            count_cap: self.greedy_count_cap,
+        }
+    }
+
     /// The neutral action of each level, by [`Level::index`]. The indices are taken as they
     /// are: a match validates its config first ([`Self::neutral_actions_problem`]).
     pub fn neutral_by_level(&self) -> [usize; LEVELS] {
@@ -791,8 +807,38 @@ pub fn boltzmann_sample(q: &[f32], beta: f32, u: f32, weights: &mut Vec<f32>) ->
     weights.iter().rposition(|&w| w > 0.0).unwrap_or(0)
 }
 
+/// How greedy play doubts an estimate: an action tried n times is ranked by
+/// `Q − weight / √min(n, count_cap)` (`count_cap` 0: no cap). From an `f32`, the weight alone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pessimism {
+    /// `learning.greedy_pessimism`.
+    pub weight: f32,
+    /// `learning.greedy_count_cap`.
+    pub count_cap: u32,
+}
+
+impl Pessimism {
+    /// The doubt of an action tried `n` (≥ 1) times.
+    pub fn doubt(self, n: u64) -> f32 {
+        let n = match self.count_cap {
+            0 => n,
+            cap => n.min(u64::from(cap)),
+        };
+        self.weight / (n.max(1) as f32).sqrt()
+    }
+}
+
+impl From<f32> for Pessimism {
+    fn from(weight: f32) -> Self {
+        Pessimism {
+            weight,
+            count_cap: 0,
+        }
+    }
+}
+
 /// The greedy action among the actions that have been tried (`counts > 0`), ranked by the
-/// pessimistic value `Q − pessimism / √n`, ties to the lowest index; `default` (if given)
+/// pessimistic value `Q − pessimism / √n` ([`Pessimism`]), ties to the lowest index; `default` (if given)
 /// competes with its plain value, tried or not, and wins ties. `None` when nothing was
 /// tried and there is no default.
 ///
@@ -805,15 +851,16 @@ pub fn greedy_tried(
     q: &[f32],
     counts: &[u32],
     default: Option<usize>,
-    pessimism: f32,
+    pessimism: impl Into<Pessimism>,
 ) -> Option<usize> {
+    let pessimism = pessimism.into();
     // The default is the baseline: it is not discounted, the others must beat it by more
     // than their own uncertainty.
     let score = |i: usize| {
         if Some(i) == default {
             Some(q[i])
         } else if counts[i] > 0 {
-            Some(q[i] - pessimism / (counts[i] as f32).sqrt())
+            Some(q[i] - pessimism.doubt(u64::from(counts[i])))
         } else {
             None
         }
@@ -867,8 +914,9 @@ pub fn greedy_backed_off(
     table: &QTable,
     r: usize,
     default: Option<usize>,
-    pessimism: f32,
+    pessimism: impl Into<Pessimism>,
 ) -> Option<usize> {
+    let pessimism = pessimism.into();
     let (q, c) = (table.row(r), table.counts(r));
     let Some(k) = table.level_backoff() else {
         return greedy_tried(q, c, default, pessimism);
@@ -877,7 +925,7 @@ pub fn greedy_backed_off(
         if Some(a) == default {
             value
         } else {
-            value - pessimism / (n.max(1) as f32).sqrt()
+            value - pessimism.doubt(n)
         }
     };
     let score = |a: usize| match table.level_mean(r, a) {
@@ -1175,6 +1223,31 @@ mod tests {
         let q = [0.10, 0.15];
         assert_eq!(greedy_tried(&q, &[1, 9], Some(0), 0.3), Some(0));
         assert_eq!(greedy_tried(&q, &[1, 900], Some(0), 0.3), Some(1));
+    }
+
+    #[test]
+    fn a_count_cap_keeps_the_doubt_of_a_well_tried_estimate() {
+        let capped = |cap| Pessimism {
+            weight: 2.0,
+            count_cap: cap,
+        };
+        assert!(close(capped(0).doubt(10_000), 0.02));
+        assert!(close(capped(400).doubt(10_000), 0.1));
+        assert!(
+            close(capped(400).doubt(100), 0.2),
+            "below the cap, n itself"
+        );
+        assert!(close(capped(400).doubt(0), 2.0));
+        assert_eq!(Pessimism::from(2.0), capped(0));
+        // Round 39's collapsed 1 v 1 row at game 1000: the neutral (index 0 here, +0.022),
+        // the straight dash (+0.012 over 73,696 updates), +pi/4 at 3/4 (+0.052 over 13,202).
+        let q = [0.022, 0.012, 0.052];
+        let n = [26_895, 73_696, 13_202];
+        assert_eq!(greedy_tried(&q, &n, Some(0), 2.0), Some(2));
+        assert_eq!(greedy_tried(&q, &n, Some(0), capped(400)), Some(0));
+        // At game 900 the straight dash led by 0.16 and keeps its place under the cap.
+        let q = [0.283, 0.442, 0.219];
+        assert_eq!(greedy_tried(&q, &n, Some(0), capped(400)), Some(1));
     }
 
     #[test]

@@ -14,8 +14,8 @@ use crate::logic::config::TeamKind;
 use crate::logic::field::{ball_progress, potentials};
 use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
-    AsplTable, History, HistoryEntry, QTable, backed_off_values, beta_at, boltzmann_sample,
-    greedy_backed_off,
+    AsplTable, History, HistoryEntry, Pessimism, QTable, backed_off_values, beta_at,
+    boltzmann_sample, greedy_backed_off,
 };
 use rand::rngs::ChaCha8Rng;
 
@@ -43,7 +43,7 @@ fn choose_in_row(
     learning: bool,
     record_greedy: bool,
     beta: f32,
-    pessimism: f32,
+    pessimism: Pessimism,
     default: Option<usize>,
     at: DecisionAt,
     rng: &mut ChaCha8Rng,
@@ -155,12 +155,10 @@ fn choose_actions(
     )>,
     mut scratch: Local<Scratch>,
 ) {
-    let beta = beta_at(
-        &config.learning,
-        control.games_before.saturating_add(state.game),
-        control.total_games,
-    );
-    let pessimism = config.learning.greedy_pessimism;
+    // Pure Q may learn by its own hyper-parameters (`q_learning`); the ASPL-only options
+    // below are `learning`'s.
+    let games = control.games_before.saturating_add(state.game);
+    let beta = |kind| beta_at(config.learning_for(kind), games, control.total_games);
     let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     let neutral = config.learning.neutral_by_level();
     let fixed = config.learning.fixed_by_level();
@@ -188,6 +186,7 @@ fn choose_actions(
             continue;
         }
         let kind = config.team(team).kind;
+        let learn = config.learning_for(kind);
         let s = if kind == TeamKind::Aspl {
             config.state.encode_level(perception, &pitch, level.0)
         } else {
@@ -200,10 +199,7 @@ fn choose_actions(
             TeamKind::Aspl => chosen.level == level.0,
             _ => chosen.state == s,
         };
-        if kind.learns()
-            && chosen.held.saturating_add(1) < config.learning.hold_cycles
-            && situation_lasts
-        {
+        if kind.learns() && chosen.held.saturating_add(1) < learn.hold_cycles && situation_lasts {
             chosen.held += 1;
             chosen.state = s;
             chosen.kicked = false;
@@ -230,8 +226,8 @@ fn choose_actions(
                         row,
                         learning,
                         all_histories && control.learning[team],
-                        beta,
-                        pessimism,
+                        beta(kind),
+                        learn.pessimism(),
                         Some(n),
                         DecisionAt {
                             progress: ball_progress(&perception.0),
@@ -255,8 +251,8 @@ fn choose_actions(
                     row_of(kind, s, level.0).row,
                     learning,
                     false,
-                    beta,
-                    pessimism,
+                    beta(kind),
+                    learn.pessimism(),
                     None,
                     DecisionAt {
                         progress: ball_progress(&perception.0),

@@ -30,8 +30,7 @@ fn learn_at_trial_end(
     mut order: Local<Vec<(RobotId, Entity)>>,
 ) {
     let Some(end) = events.trial_end else { return };
-    let l = &config.learning;
-    let all_histories = l.aspl_table == AsplTable::SharedAllHistories;
+    let all_histories = config.learning.aspl_table == AsplTable::SharedAllHistories;
     // Pure-Q robots share one table, so the order of their backups matters: canonical.
     order.clear();
     order.extend(robots.iter().map(|(e, r, _)| (r.id, e)));
@@ -40,8 +39,8 @@ fn learn_at_trial_end(
         let Ok((_, _, mut learner)) = robots.get_mut(entity) else {
             continue;
         };
-        let feeds =
-            learner.learning || (all_histories && config.team(id.team).kind == TeamKind::Aspl);
+        let kind = config.team(id.team).kind;
+        let feeds = learner.learning || (all_histories && kind == TeamKind::Aspl);
         if feeds
             && control.learning[id.team]
             && let Some(policy) = policies.0[id.team].as_mut()
@@ -51,7 +50,7 @@ fn learn_at_trial_end(
                 &mut policy.tables[t],
                 &learner.history,
                 end.reward(id.team),
-                l,
+                config.learning_for(kind),
             );
         }
         learner.history.clear();

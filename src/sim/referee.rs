@@ -95,7 +95,7 @@ pub(super) fn learner_on(config: &SimConfig, learn: &LearnControl, id: RobotId, 
             id.number,
             team.size,
             game,
-            config.learning.phase_games,
+            config.learning_for(team.kind).phase_games,
         )
 }
 

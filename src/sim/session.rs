@@ -526,7 +526,12 @@ impl Session {
             let c = self.config();
             // The team's own kind, also while a stand-in plays its side.
             let kind = self.own_kinds[team];
-            TeamPolicy::new(kind, c.team(team).size, c.state.states(), &c.learning)
+            TeamPolicy::new(
+                kind,
+                c.team(team).size,
+                c.state.states(),
+                c.learning_for(kind),
+            )
         });
         self.world_mut().resource_mut::<Policies>().0[team] = policy;
         self.apply_schedule();
@@ -663,12 +668,12 @@ impl Session {
         let pitch = world.resource::<MatchPitch>().0;
         let control = world.resource::<LearnControl>();
         let state = world.resource::<MatchState>();
+        let kind = config.team(id.team).kind;
         let beta = beta_at(
-            &config.learning,
+            config.learning_for(kind),
             control.games_before.saturating_add(state.game),
             control.total_games,
         );
-        let kind = config.team(id.team).kind;
         let policy = world.resource::<Policies>().0[id.team].as_ref();
         let (mut q_vals, mut counts, mut probs) = (None, None, None);
         if let Some(policy) = policy {

@@ -26,7 +26,7 @@ pub(super) fn plugin(app: &mut App) {
             team.kind,
             team.size,
             config.state.states(),
-            &config.learning,
+            config.learning_for(team.kind),
         )
     });
     app.insert_resource(MatchPitch(pitch))
@@ -119,8 +119,8 @@ pub(super) fn kickoff_heading(team: Team) -> f32 {
 }
 
 fn spawn_robots(mut commands: Commands, config: Res<MatchConfig>, pitch: Res<MatchPitch>) {
-    let h_max = config.learning.h_max;
     for (id, home) in lineup(&config, &pitch) {
+        let h_max = config.learning_for(config.team(id.team).kind).h_max;
         commands.spawn((
             Name::new(format!(
                 "{} {}",

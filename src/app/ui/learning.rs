@@ -18,6 +18,9 @@ pub(super) fn learning_section(ui: &mut egui::Ui, front: &mut Front, cache: &Vie
         ui.add(egui::Slider::new(&mut l.h_max, 1..=1000).text("H_max"));
         ui.label(format!("default {} (new match)", d.h_max));
     });
+    if front.draft.q_learning.is_some() {
+        ui.label("Pure Q learns by the config's own q_learning, not by these.");
+    }
     if ui.button("Reset learning").clicked() {
         front.apply(UiAction::ResetLearning);
     }
