@@ -315,6 +315,14 @@ fn bad_configs_are_named() {
             "(learning: (progress_window: 200000))",
             &["learning.progress_window", "200000"],
         ),
+        (
+            "(q_learning: Some((gamma: 1.5)))",
+            &["q_learning.gamma", "(0, 1)"],
+        ),
+        (
+            "(q_learning: Some((fixed_levels: [Pass, Pass])))",
+            &["q_learning.fixed_levels", "Pass", "more than once"],
+        ),
     ];
     for (i, (text, needles)) in cases.iter().enumerate() {
         let path = dir.path().join(format!("bad{i}.ron"));
