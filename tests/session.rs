@@ -487,14 +487,19 @@ fn train_two_games(
 /// exactly as it would by `learning` set to the same values, and an ASPL team ignores it.
 #[test]
 fn q_learning_gives_pure_q_its_own_learning_options() {
+    // Each read at its own place: γ by the backup, the hold and β by the decision (the
+    // second game plays β_end), H_max at spawn (a trial's history of choices every 5 cycles
+    // outgrows 20 entries).
     let own = LearnConfig {
         gamma: 0.8,
         hold_cycles: 5,
-        greedy_pessimism: 0.5,
+        beta_end: 5.0,
+        h_max: 20,
         ..LearnConfig::default()
     };
     let trained = |blue: TeamKind, set: &dyn Fn(&mut aspl_soccer::logic::config::SimConfig)| {
-        let mut c = common::config(3, blue, TeamKind::Scripted, 300, 9);
+        // 600 cycles: enough goals in the second game for β to move pure Q's draws.
+        let mut c = common::config(3, blue, TeamKind::Scripted, 600, 9);
         set(&mut c);
         let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
         s.play_game();

@@ -88,8 +88,8 @@ pub struct LearnConfig {
     /// N, the games each ASPL robot learns for before the next one takes over (SPEC 6).
     pub phase_games: u32,
     /// How much the greedy choice (teammates outside their phase, evaluation) distrusts
-    /// rarely tried actions: an action tried n times is ranked by `Q − pessimism / √n`.
-    /// 0 is the plain argmax over the tried actions.
+    /// rarely tried actions: an action tried n times is ranked by `Q − pessimism / √n` (n at
+    /// most `greedy_count_cap` when that is set). 0 is the plain argmax over the tried actions.
     pub greedy_pessimism: f32,
     /// The most trials the greedy choice's doubt counts: an action tried n times is ranked
     /// by `Q − greedy_pessimism / √min(n, cap)`. 0: no cap (`√n`). With the step
