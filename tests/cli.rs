@@ -323,6 +323,8 @@ fn bad_configs_are_named() {
             "(q_learning: Some((fixed_levels: [Pass, Pass])))",
             &["q_learning.fixed_levels", "Pass", "more than once"],
         ),
+        ("(learning: (h_max: -3))", &["`learning.h_max`: 1:21"]),
+        ("(blue: (size: \"five\"))", &["`blue.size`: 1:14"]),
     ];
     for (i, (text, needles)) in cases.iter().enumerate() {
         let path = dir.path().join(format!("bad{i}.ron"));

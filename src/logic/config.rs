@@ -462,9 +462,24 @@ impl SimConfig {
 
     /// Parses a RON config (missing fields take their defaults) and validates it.
     pub fn from_ron(text: &str) -> Result<SimConfig, ConfigError> {
-        let cfg: SimConfig = ron::Options::default()
-            .from_str(text)
-            .map_err(|e| ConfigError::Parse(e.to_string()))?;
+        let parse = |e: ron::error::SpannedError| ConfigError::Parse(e.to_string());
+        let mut de = ron::Deserializer::from_str_with_options(text, &ron::Options::default())
+            .map_err(parse)?;
+        // serde_path_to_error tracks the field being read, so a wrong type or an integer out
+        // of bounds names its field beside ron's position ("learning.h_max: 1:21-1:22: ...").
+        // A syntax error between fields ends the path in segments it could not name ("?"):
+        // the error is then named by the value it is inside.
+        let cfg: SimConfig = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let path = e.path().to_string();
+            let path = path.trim_end_matches(".?");
+            let spanned = de.span_error(e.into_inner());
+            if path.is_empty() || path == "." || path == "?" {
+                parse(spanned)
+            } else {
+                ConfigError::Parse(format!("`{path}`: {spanned}"))
+            }
+        })?;
+        de.end().map_err(|e| parse(de.span_error(e)))?;
         cfg.validate()?;
         Ok(cfg)
     }
@@ -828,6 +843,45 @@ mod tests {
         assert!(e.contains("learning.alpha") && e.contains("(0, 1]"), "{e}");
         let e = err("(state: (ball_distance_edges_m: [0.5, 0.2]))");
         assert!(e.contains("state.ball_distance_edges_m"), "{e}");
+    }
+
+    #[test]
+    fn type_errors_name_their_field_and_position() {
+        // (text, what the message must start with after "invalid config: ", what else it
+        // must hold).
+        let cases: &[(&str, &str, &str)] = &[
+            // An integer out of its type's bounds, a string for a number: the field's
+            // dotted path and where in the text the value is.
+            (
+                "(learning: (h_max: -3))",
+                "`learning.h_max`: 1:21",
+                "out of bounds",
+            ),
+            (
+                "(state: (pitch_bands: \"x\"))",
+                "`state.pitch_bands`: 1:22",
+                "integer",
+            ),
+            // ron reads `2` as the integer, then wants a comma: the error is inside q_learning.
+            (
+                "(q_learning: Some((phase_games: 2.5)))",
+                "`q_learning`: 1:34",
+                "comma",
+            ),
+            (
+                "(rule: (rules: [(when: [], level: Search), (when: [Sometimes], level: Pass)]))",
+                "`rule.rules[1].when[0]`: 1:52",
+                "Sometimes",
+            ),
+            // Broken text outside any field (unclosed, trailing): ron's message alone.
+            ("(learning: (alpha: 0.5)", "1:23", "comma"),
+            ("(seed: 3) x", "1:10", "trailing"),
+        ];
+        for (text, head, holds) in cases {
+            let e = err(text);
+            let rest = e.strip_prefix("invalid config: ").unwrap_or("");
+            assert!(rest.starts_with(head) && e.contains(holds), "{text}: {e}");
+        }
     }
 
     #[test]
