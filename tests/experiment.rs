@@ -393,6 +393,7 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         "learning_gain.csv",
         "gain.csv",
         "arms.csv",
+        "seeds.csv",
         "table2.csv",
         "curves.csv",
         "games_to_max.csv",
@@ -479,6 +480,34 @@ fn evaluation_gives_the_learning_gain_table2_and_the_arms() {
         };
         assert_eq!(row["verdict"], want, "{row:?}");
     }
+
+    // seeds.csv: every run's own figures, read from its eval.csv and curve.csv.
+    let seeds = csv_maps(out.join("seeds.csv"));
+    assert_eq!(seeds.len(), 8, "one row per run");
+    for row in &seeds {
+        let n: usize = row["team_size"].parse().unwrap();
+        let k: u32 = row["seed_index"].parse().unwrap();
+        let name = run(&row["arm"], n, k);
+        let d = |alg: usize, opp: &str, at: u32| {
+            num(
+                &eval_row(&out, &name, k, alg, opp, at),
+                "goal_diff_per_game",
+            )
+        };
+        assert_eq!(row["aspl_side"], if k == 0 { "blue" } else { "yellow" });
+        for (alg, a) in algs.iter().enumerate() {
+            for opp in ["scripted", "aspl"] {
+                let cell = |col: &str| row[&format!("{a}_{col}_vs_{opp}")].parse::<f64>().unwrap();
+                assert!((cell("start") - d(alg, opp, 0)).abs() < 1e-3, "{row:?}");
+                assert!((cell("final") - d(alg, opp, 2)).abs() < 1e-3, "{row:?}");
+                let g = d(alg, opp, 2) - d(alg, opp, 0);
+                assert!((cell("gain") - g).abs() < 1e-3, "{row:?}");
+            }
+        }
+        let lead: f64 = row["aspl_minus_q_final_vs_scripted"].parse().unwrap();
+        assert!((lead - (d(0, "scripted", 2) - d(1, "scripted", 2))).abs() < 1e-3);
+    }
+    assert!(read(out.join("report.md")).contains("| `fast` − base |"));
 
     // Table 2 from the frozen teams of the last quarter of training (here only the last
     // checkpoint, after 2 games) against the untrained ASPL team, by hand.

@@ -1,6 +1,7 @@
 //! `report.md`: the experiment in prose, tables and plots. Its sections, in order: the
 //! paper's claims, the project's learning targets, the learning gain (with checkpoint
-//! evaluation), the goals per block, Table 2, the arms (with variants) and the time.
+//! evaluation), the goals per block, Table 2, the arms (with variants), every seed's figures
+//! and the time.
 
 use std::fmt::Write as _;
 
@@ -52,6 +53,7 @@ pub fn markdown(r: &Report, runs: &[RunData], timing: &Timing) -> String {
     curves_section(&mut s, r);
     table2_section(&mut s, r);
     arms_section(&mut s, r);
+    super::per_seed::per_seed_section(&mut s, r);
     time_section(&mut s, r, runs, timing);
     s
 }

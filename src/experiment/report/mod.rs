@@ -15,6 +15,8 @@
 //!   no checkpoint evaluation ([`mod@table2`]);
 //! - `arms.csv`, when the experiment has variant arms: each arm against the base
 //!   ([`mod@arms`]);
+//! - `seeds.csv`: every run's own figures, of which the rest are means, and in `report.md`
+//!   per arm the seeds' values and the paired differences from the base ([`per_seed`]);
 //! - `report.md`: all of it in prose, tables and plots, with a verdict on each claim
 //!   ([`mod@claims`], [`mod@markdown`]).
 //!
@@ -33,6 +35,7 @@ pub mod claims;
 pub mod curves;
 pub mod gain;
 pub mod markdown;
+pub mod per_seed;
 pub mod table2;
 
 use std::fs;
@@ -60,6 +63,7 @@ pub use gain::{
     learning_gain_csv, run_late_gain,
 };
 pub use markdown::{markdown, size_timings};
+pub use per_seed::{SeedFigure, SeedRow, seed_figures, seed_rows, seeds_csv, table_figures};
 pub use table2::{
     TABLE2_METRICS, TABLE2_PAPER, TABLE2_PLOT_STEM, TABLE2_TEAM_SIZE, Table2Row, Table2Source,
     table2, table2_blocks, table2_csv, table2_eval_figures, table2_figures, table2_plot,
@@ -362,6 +366,8 @@ pub struct Report {
     pub gains: Vec<Gain>,
     /// `arms.csv`: each arm beside the base (empty without variant arms).
     pub arms: Vec<ArmRow>,
+    /// `seeds.csv`: every run's figures, by arm, team size and seed index.
+    pub seeds: Vec<SeedRow>,
     /// The paper's claims (when the match-up is ASPL against pure Q) and the project's
     /// learning targets, on the base arm.
     pub claims: Vec<Claim>,
@@ -498,6 +504,7 @@ pub fn compute_from(m: Manifest, runs: &[RunData]) -> Result<Report, ExperimentE
         arms(&m, runs)
     };
     Ok(Report {
+        seeds: seed_rows(&m, runs),
         claims: claims(&m, runs, &table2_source),
         totals: curves::totals(&m, runs),
         table2_source,
@@ -551,6 +558,7 @@ pub fn write_report(dir: &Path) -> Result<Report, ExperimentError> {
     if !r.arms.is_empty() {
         write_atomic(&dir.join("arms.csv"), &arms_csv(&r))?;
     }
+    write_atomic(&dir.join("seeds.csv"), &seeds_csv(&r))?;
     for (stem, p) in rendered {
         write_atomic(&dir.join(format!("{stem}.png")), &p.png)?;
         write_atomic(&dir.join(format!("{stem}.svg")), p.svg.as_bytes())?;

@@ -550,6 +550,7 @@ fn the_same_runs_give_the_same_bytes() {
     assert_eq!(gain_csv(&a), gain_csv(&b));
     assert_eq!(learning_gain_csv(&a), learning_gain_csv(&b));
     assert_eq!(arms_csv(&a), arms_csv(&b));
+    assert_eq!(seeds_csv(&a), seeds_csv(&b));
     assert_eq!(table2_csv(&a), table2_csv(&b));
 }
 
@@ -615,4 +616,117 @@ fn training_windows_fit_the_run() {
     assert_eq!(w(&m), (1, 20), "two blocks, the last of 10 games");
     (m.games, m.block) = (5, 20);
     assert_eq!(w(&m), (1, 5), "one block: both windows are it");
+}
+
+#[test]
+fn every_run_has_its_own_row_and_the_arms_their_paired_differences() {
+    let m = manifest(true, true);
+    let rs = runs(&m);
+    let r = compute_from(m.clone(), &rs).unwrap();
+    assert_eq!(r.seeds.len(), 12, "2 arms × 2 sizes × 3 seeds");
+    let row = |arm: usize, k: u32| {
+        r.seeds
+            .iter()
+            .find(|x| x.arm == arm && x.team_size == 5 && x.seed_index == k)
+            .unwrap()
+    };
+    let scripted = TeamKind::Scripted;
+    let gain = SeedFigure::Gain {
+        alg: 0,
+        opponent: scripted,
+    };
+    let lead = SeedFigure::Lead { opponent: scripted };
+    let change = SeedFigure::TrainChange { alg: 0 };
+    for k in 0..3 {
+        let w = [0.0, 0.1, -0.05][k as usize];
+        let (b, v) = (row(0, k), row(1, k));
+        assert_eq!(b.seed, m.base_seed + u64::from(k));
+        // ASPL rises 0.25 a game over 4 games; the variant ends 1 + wobble higher.
+        assert!((b.get(&m, gain).unwrap() - 1.0).abs() < 1e-9);
+        assert!((v.get(&m, gain).unwrap() - (2.0 + w)).abs() < 1e-9);
+        let start = SeedFigure::Start {
+            alg: 0,
+            opponent: scripted,
+        };
+        assert!((b.get(&m, start).unwrap() - w).abs() < 1e-9);
+        // At the end ASPL is at 1 + w, Q at −0.5 + w.
+        assert!((b.get(&m, lead).unwrap() - 1.5).abs() < 1e-9);
+        // Training windows of 2 blocks: (1 + k) + (2 + k), then (3 + k) + (4 + k).
+        let first = b.get(&m, SeedFigure::TrainFirst { alg: 0 }).unwrap();
+        assert!((first - f64::from(3 + 2 * k)).abs() < 1e-9);
+        assert!((b.get(&m, change).unwrap() - 4.0).abs() < 1e-9);
+    }
+    let csv = String::from_utf8(seeds_csv(&r)).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert!(
+        header.starts_with(
+            "arm,team_size,seed_index,seed,aspl_side,q_side,aspl_start_vs_scripted,\
+             aspl_final_vs_scripted,aspl_gain_vs_scripted,aspl_start_vs_aspl,"
+        ),
+        "{header}"
+    );
+    assert!(
+        header.contains(",q_gain_vs_scripted,")
+            && header.contains(",aspl_minus_q_final_vs_scripted,")
+    );
+    assert!(
+        header.ends_with(",q_train_last_minus_first_goals"),
+        "{header}"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 12);
+    // Seed index 1 swaps the sides; the variant's gain is 2.1 there.
+    let v5 = rows
+        .iter()
+        .find(|l| l.starts_with(&format!("v,5,1,{},yellow,blue,", m.base_seed + 1)))
+        .unwrap_or_else(|| panic!("{csv}"));
+    let cols: Vec<&str> = header.split(',').collect();
+    let at = |line: &str, name: &str| {
+        let i = cols.iter().position(|c| *c == name).unwrap();
+        line.split(',').nth(i).unwrap().to_string()
+    };
+    assert_eq!(at(v5, "aspl_gain_vs_scripted"), "2.100");
+    assert_eq!(at(v5, "aspl_train_first_goals"), "5.000");
+    assert_eq!(at(v5, "q_gain_vs_scripted"), "0.000");
+    let md = markdown::markdown(&r, &rs, &Timing::default());
+    let section = md
+        .split("## Per seed")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{md}"));
+    let seeds_line = format!(
+        "### 5 v 5 (seeds {}, {}, {})",
+        m.base_seed,
+        m.base_seed + 1,
+        m.base_seed + 2
+    );
+    assert!(section.contains(&seeds_line), "{section}");
+    let five = section.split(&seeds_line).nth(1).unwrap();
+    let paired = five
+        .lines()
+        .find(|l| l.starts_with("| `v` − base |"))
+        .unwrap_or_else(|| panic!("{five}"));
+    // The paired gain: 1.0, 1.1, 0.95 above the base, an interval above zero.
+    let (mean, h) = by_hand(&[1.0, 1.1, 0.95]);
+    assert!(
+        paired.contains(&format!("**{mean:.2} ± {h:.2}**")),
+        "{paired}"
+    );
+    let base_line = five.lines().find(|l| l.starts_with("| `base` |")).unwrap();
+    // The base's start: the seeds' wobbles, in seed order.
+    assert!(base_line.contains("(0.00, 0.10, -0.05)"), "{base_line}");
+    // Its gain of 1 in every seed has no spread: an interval of zero width, above zero.
+    assert!(
+        base_line.contains("**1.00 ± 0.00** (1.00, 1.00, 1.00)"),
+        "{base_line}"
+    );
+    // Without evaluation only the training figures remain.
+    let m = manifest(false, false);
+    let r = compute_from(m.clone(), &runs(&m)).unwrap();
+    let header = String::from_utf8(seeds_csv(&r)).unwrap();
+    assert!(header.starts_with(
+        "arm,team_size,seed_index,seed,aspl_side,q_side,aspl_train_first_goals,\
+         aspl_train_last_goals,aspl_train_last_minus_first_goals,q_train_first_goals,"
+    ));
+    assert_eq!(table_figures(&m), vec![SeedFigure::TrainChange { alg: 0 }]);
 }
