@@ -11,8 +11,9 @@
 
 use std::fmt::Write as _;
 
-use super::arms::focus_algorithm;
+use super::arms::{ArmVerdict, focus_algorithm};
 use super::curves::window_goals;
+use super::gain::run_gain;
 use super::{
     Manifest, MeanCi, Report, RunData, RunSpec, TrainingWindow, algorithm_name, arm_name, cell,
     csv_bytes, eval_algorithms, opponent_name, reference_opponent, runs_of, training_window,
@@ -47,9 +48,7 @@ impl SeedFigure {
         match self {
             SeedFigure::Start { alg, opponent } => frozen(alg, opponent, 0),
             SeedFigure::Final { alg, opponent } => frozen(alg, opponent, m.games),
-            SeedFigure::Gain { alg, opponent } => {
-                Some(frozen(alg, opponent, m.games)? - frozen(alg, opponent, 0)?)
-            }
+            SeedFigure::Gain { alg, opponent } => run_gain(m, r, alg, opponent),
             SeedFigure::Lead { opponent } => {
                 let f = focus_algorithm(m);
                 Some(frozen(f, opponent, m.games)? - frozen(1 - f, opponent, m.games)?)
@@ -207,14 +206,8 @@ pub fn table_figures(m: &Manifest) -> Vec<SeedFigure> {
 /// One run's figures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SeedRow {
-    /// The arm (0 the base).
-    pub arm: usize,
-    /// Robots per team.
-    pub team_size: usize,
-    /// Which seed, from 0.
-    pub seed_index: u32,
-    /// The run's seed.
-    pub seed: u64,
+    /// Which run (its seed is `run_seed(base_seed, spec.seed_index)`).
+    pub spec: RunSpec,
     /// [`seed_figures`]' figures, in their order.
     pub values: Vec<Option<f64>>,
 }
@@ -238,10 +231,7 @@ pub fn seed_rows(m: &Manifest, runs: &[RunData]) -> Vec<SeedRow> {
             rs.sort_by_key(|r| r.spec.seed_index);
             for r in rs {
                 out.push(SeedRow {
-                    arm,
-                    team_size: n,
-                    seed_index: r.spec.seed_index,
-                    seed: run_seed(m.base_seed, r.spec.seed_index),
+                    spec: r.spec,
                     values: figures.iter().map(|f| f.value(m, r, window)).collect(),
                 });
             }
@@ -267,16 +257,12 @@ pub fn seeds_csv(r: &Report) -> Vec<u8> {
         .seeds
         .iter()
         .map(|s| {
-            let spec = RunSpec {
-                arm: s.arm,
-                team_size: s.team_size,
-                seed_index: s.seed_index,
-            };
+            let spec = s.spec;
             let mut row = vec![
-                arm_name(m, s.arm).to_string(),
-                s.team_size.to_string(),
-                s.seed_index.to_string(),
-                s.seed.to_string(),
+                arm_name(m, spec.arm).to_string(),
+                spec.team_size.to_string(),
+                spec.seed_index.to_string(),
+                run_seed(m.base_seed, spec.seed_index).to_string(),
             ];
             for alg in 0..2 {
                 row.push(spec.team_of(alg).name().to_string());
@@ -291,8 +277,11 @@ pub fn seeds_csv(r: &Report) -> Vec<u8> {
 /// `mean ± half-width` in bold when the interval excludes zero.
 fn pm_bold(x: &MeanCi, digits: usize) -> String {
     let s = super::pm(x, digits);
-    let excludes = x.low().is_some_and(|lo| lo > 0.0) || x.high().is_some_and(|hi| hi < 0.0);
-    if excludes { format!("**{s}**") } else { s }
+    if ArmVerdict::of(x) == ArmVerdict::NoClearDifference {
+        s
+    } else {
+        format!("**{s}**")
+    }
 }
 
 /// A cell of one arm: the mean and interval over seeds, then the seeds' own values in
@@ -336,10 +325,8 @@ pub fn per_seed_section(s: &mut String, r: &Report) {
         }
     );
     for &n in &m.team_sizes {
-        let rows: Vec<&SeedRow> = r.seeds.iter().filter(|x| x.team_size == n).collect();
-        let mut seeds: Vec<u64> = rows.iter().map(|x| x.seed).collect();
-        seeds.sort_unstable();
-        seeds.dedup();
+        let rows: Vec<&SeedRow> = r.seeds.iter().filter(|x| x.spec.team_size == n).collect();
+        let seeds: Vec<u64> = (0..m.seeds).map(|k| run_seed(m.base_seed, k)).collect();
         let _ = writeln!(
             s,
             "### {n} v {n} (seed{} {})\n",
@@ -358,10 +345,9 @@ pub fn per_seed_section(s: &mut String, r: &Report) {
             head.join(" | "),
             " --- |".repeat(head.len())
         );
+        // seed_rows gives them by seed index.
         let of_arm = |arm: usize| -> Vec<&SeedRow> {
-            let mut v: Vec<&SeedRow> = rows.iter().copied().filter(|x| x.arm == arm).collect();
-            v.sort_by_key(|x| x.seed_index);
-            v
+            rows.iter().copied().filter(|x| x.spec.arm == arm).collect()
         };
         let base = of_arm(0);
         for arm in 0..=m.variants.len() {
@@ -383,7 +369,9 @@ pub fn per_seed_section(s: &mut String, r: &Report) {
                 let diffs: Vec<f64> = mine
                     .iter()
                     .filter_map(|x| {
-                        let b = base.iter().find(|b| b.seed_index == x.seed_index)?;
+                        let b = base
+                            .iter()
+                            .find(|b| b.spec.seed_index == x.spec.seed_index)?;
                         Some(x.get(m, f)? - b.get(m, f)?)
                     })
                     .collect();

@@ -627,7 +627,13 @@ fn every_run_has_its_own_row_and_the_arms_their_paired_differences() {
     let row = |arm: usize, k: u32| {
         r.seeds
             .iter()
-            .find(|x| x.arm == arm && x.team_size == 5 && x.seed_index == k)
+            .find(|x| {
+                x.spec
+                    == RunSpec {
+                        arm,
+                        ..RunSpec::base(5, k)
+                    }
+            })
             .unwrap()
     };
     let scripted = TeamKind::Scripted;
@@ -640,7 +646,6 @@ fn every_run_has_its_own_row_and_the_arms_their_paired_differences() {
     for k in 0..3 {
         let w = [0.0, 0.1, -0.05][k as usize];
         let (b, v) = (row(0, k), row(1, k));
-        assert_eq!(b.seed, m.base_seed + u64::from(k));
         // ASPL rises 0.25 a game over 4 games; the variant ends 1 + wobble higher.
         assert!((b.get(&m, gain).unwrap() - 1.0).abs() < 1e-9);
         assert!((v.get(&m, gain).unwrap() - (2.0 + w)).abs() < 1e-9);
