@@ -821,3 +821,95 @@ fn a_knocked_out_level_plays_its_neutral_action_and_learns_nothing() {
     let e = c.validate().unwrap_err().to_string();
     assert!(e.contains("fixed_levels") && e.contains("Pass"), "{e}");
 }
+
+/// `learning.rule_levels` has pure Q choose inside ε's level. A pure-Q table that holds
+/// every level's neutral action, well tried, in every row plays, frozen, exactly the game of
+/// an untrained ASPL team (which plays ε's level at its neutral parameters), decision for
+/// decision; without the option the same table plays its lowest level everywhere. Learning,
+/// under a rule that gives Search alone, every update lands in Search's 25 actions.
+#[test]
+fn rule_levels_keep_pure_q_inside_the_level_the_rule_gives() {
+    use aspl_soccer::logic::aspl::{
+        Condition, Level, NEUTRAL_ACTION, Rule, SUBSPACE, action_index,
+    };
+    use aspl_soccer::logic::policy::TeamPolicy;
+    let neutral_table = |c: &aspl_soccer::logic::config::SimConfig| {
+        let mut p = TeamPolicy::new(TeamKind::Q, 3, c.state.states(), &c.learning).unwrap();
+        let t = &mut p.tables[0];
+        let (mut values, mut counts) = (vec![0.0; t.width()], vec![0; t.width()]);
+        for level in Level::ALL {
+            values[level.index() * SUBSPACE + NEUTRAL_ACTION] = 0.5;
+            counts[level.index() * SUBSPACE + NEUTRAL_ACTION] = 1_000;
+        }
+        for r in 0..t.rows() {
+            t.set_row(r, &values, &counts);
+        }
+        p
+    };
+    let frozen = |blue: TeamKind, rule_levels: bool| {
+        let mut c = common::config(3, blue, TeamKind::Scripted, 400, 5);
+        c.learning.rule_levels = rule_levels;
+        let p = (blue == TeamKind::Q).then(|| neutral_table(&c));
+        let mut s = Session::new(c, PerTeam::new(p, None), Learning::frozen()).unwrap();
+        let (decisions, kick_offs) = blue_decisions(&mut s, 400);
+        let d: Vec<_> = decisions.iter().map(|d| (d.level, d.action)).collect();
+        (d, kick_offs, s.clock().trials)
+    };
+    let aspl = frozen(TeamKind::Aspl, false);
+    let levels: std::collections::BTreeSet<_> = aspl.0.iter().map(|d| d.0).collect();
+    assert!(levels.len() >= 3, "levels played: {levels:?}");
+    assert!(aspl.1 >= 1, "no goal in 400 cycles");
+    assert_eq!(frozen(TeamKind::Q, true), aspl);
+    let free = frozen(TeamKind::Q, false);
+    assert!(
+        free.0
+            .iter()
+            .all(|&d| d == (Level::KickToGoal, action_index(2, 3))),
+        "{:?}",
+        &free.0[..10]
+    );
+    // Learning: both games, every robot, Search's 25 actions only.
+    let trained = |rule_levels: bool| {
+        let mut c = common::config(3, TeamKind::Q, TeamKind::Scripted, 300, 9);
+        c.learning.rule_levels = rule_levels;
+        c.rule.rules = vec![Rule {
+            when: Vec::<Condition>::new(),
+            level: Level::Search,
+        }];
+        let mut s = Session::new(c, PerTeam::default(), Learning::run(2)).unwrap();
+        s.play_game();
+        s.play_game();
+        let t = &s.policies()[Team::Blue].as_ref().unwrap().tables[0];
+        let search = Level::Search.index() * SUBSPACE..(Level::Search.index() + 1) * SUBSPACE;
+        let (mut inside, mut outside) = (0u64, 0u64);
+        for r in 0..t.rows() {
+            for (a, &n) in t.counts(r).iter().enumerate() {
+                if search.contains(&a) {
+                    inside += u64::from(n);
+                } else {
+                    outside += u64::from(n);
+                }
+            }
+        }
+        (inside, outside)
+    };
+    let (inside, outside) = trained(true);
+    assert!(
+        inside > 100 && outside == 0,
+        "{inside} in Search, {outside} outside"
+    );
+    let (inside, outside) = trained(false);
+    assert!(
+        outside > 5 * inside,
+        "{inside} in Search, {outside} outside"
+    );
+    // Written only when set, and read back.
+    let mut c = common::config(3, TeamKind::Aspl, TeamKind::Q, 300, 9);
+    assert!(!c.to_ron().contains("rule_levels"));
+    c.q_learning = Some(LearnConfig {
+        rule_levels: true,
+        ..LearnConfig::default()
+    });
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&c.to_ron()).unwrap();
+    assert!(back.q_learning.unwrap().rule_levels);
+}

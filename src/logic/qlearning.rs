@@ -160,6 +160,15 @@ pub struct LearnConfig {
     /// its first 100 ms.
     #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
     pub progress_window: u32,
+    /// A pure-Q team takes its level from ε, as an ASPL team does, and chooses only among
+    /// that level's 25 actions of its row: its state stays the whole state, its table the
+    /// team's one table of 200 actions, every robot still learns at once, and v (equation 3)
+    /// is the max over the level's 25. Where the level's actions are all untried, greedy
+    /// play draws one of them uniformly. false is the paper's baseline (all 200 actions). A
+    /// diagnostic reading, not the method: it separates what pure Q's own choice of level is
+    /// worth from what its way of learning is (ABLATIONS round 44). ASPL teams ignore it.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub rule_levels: bool,
 }
 
 /// `learning.row_baseline`: each row learns a baseline b, the running average of every
@@ -224,6 +233,7 @@ impl Default for LearnConfig {
             progress_reward: 0.0,
             progress_levels: Vec::new(),
             progress_window: 0,
+            rule_levels: false,
         }
     }
 }

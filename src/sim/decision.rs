@@ -15,7 +15,7 @@ use crate::logic::field::{ball_progress, potentials};
 use crate::logic::policy::row_of;
 use crate::logic::qlearning::{
     AsplTable, History, HistoryEntry, Pessimism, QTable, backed_off_values, beta_at,
-    boltzmann_sample, greedy_backed_off,
+    boltzmann_sample, greedy_backed_off, greedy_tried,
 };
 use rand::rngs::ChaCha8Rng;
 
@@ -77,6 +77,38 @@ fn choose_in_row(
     Some(u)
 }
 
+/// A pure-Q robot's action under `learning.rule_levels`: [`choose_in_row`] over the 25
+/// actions of `level` in the 200 of `row` (a Boltzmann draw while it learns, recorded with
+/// v the level's max; otherwise the greedy choice among the level's tried actions, `None`
+/// when it has none), as an index into all 200.
+fn choose_in_level(
+    table: &QTable,
+    row: usize,
+    level: Level,
+    learning: bool,
+    beta: f32,
+    pessimism: Pessimism,
+    at: DecisionAt,
+    rng: &mut ChaCha8Rng,
+    scratch: &mut Scratch,
+    history: &mut History,
+) -> Option<usize> {
+    let lo = level.index() * SUBSPACE;
+    let block = lo..lo + SUBSPACE;
+    let q = &table.row(row)[block.clone()];
+    if !learning {
+        return greedy_tried(q, &table.counts(row)[block], None, pessimism).map(|a| lo + a);
+    }
+    let u = lo + boltzmann_sample(q, beta, rng.random::<f32>(), &mut scratch.weights);
+    // With row baselines the row holds advantages: v is b + the level's max A.
+    let v = table.baseline(row).0 + q.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    history.push(HistoryEntry {
+        v,
+        ..at.entry(table, row, u)
+    });
+    Some(u)
+}
+
 /// What a history entry records of the moment of a decision besides its row and action.
 #[derive(Clone, Copy)]
 struct DecisionAt {
@@ -128,9 +160,14 @@ fn select_levels(
     mut robots: Query<(&Robot, &PotentialField, &mut AsplLevel)>,
 ) {
     for (robot, field, mut level) in &mut robots {
-        // Only ASPL and external robots use ε; the others get their level from the action
-        // they choose (an external robot's may override it).
-        if config.team(robot.id.team).kind == TeamKind::Aspl || config.is_external(robot.id) {
+        // Only ASPL and external robots use ε, and pure Q under `learning.rule_levels`; the
+        // others get their level from the action they choose (an external robot's may
+        // override it).
+        let kind = config.team(robot.id.team).kind;
+        if kind == TeamKind::Aspl
+            || config.is_external(robot.id)
+            || (kind == TeamKind::Q && config.learning_for(kind).rule_levels)
+        {
             level.0 = select_level(&field.context, &config.rule);
         }
     }
@@ -197,6 +234,8 @@ fn choose_actions(
         // is part of its own choice, so it has no other situation to watch).
         let situation_lasts = match kind {
             TeamKind::Aspl => chosen.level == level.0,
+            // Under `rule_levels` pure Q's choice is one of ε's level, so that must last too.
+            TeamKind::Q if learn.rule_levels => chosen.state == s && chosen.level == level.0,
             _ => chosen.state == s,
         };
         if kind.learns() && chosen.held.saturating_add(1) < learn.hold_cycles && situation_lasts {
@@ -245,25 +284,46 @@ fn choose_actions(
             TeamKind::Q => {
                 let Some(policy) = policy else { continue };
                 let table = &policy.tables[0];
-                // Unseen states pick uniformly at random (SPEC 6).
-                let u = choose_in_row(
-                    table,
-                    row_of(kind, s, level.0).row,
-                    learning,
-                    false,
-                    beta(kind),
-                    learn.pessimism(),
-                    None,
-                    DecisionAt {
-                        progress: ball_progress(&perception.0),
-                        level: None,
-                        cycle: state.cycle,
-                    },
-                    &mut rng.0,
-                    &mut scratch,
-                    &mut learner.history,
-                )
-                .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS));
+                let row = row_of(kind, s, level.0).row;
+                let at = DecisionAt {
+                    progress: ball_progress(&perception.0),
+                    level: None,
+                    cycle: state.cycle,
+                };
+                let u = if learn.rule_levels {
+                    // ε's level, and only its 25 actions (`learning.rule_levels`); untried,
+                    // one of them at random.
+                    let lo = level.0.index() * SUBSPACE;
+                    choose_in_level(
+                        table,
+                        row,
+                        level.0,
+                        learning,
+                        beta(kind),
+                        learn.pessimism(),
+                        at,
+                        &mut rng.0,
+                        &mut scratch,
+                        &mut learner.history,
+                    )
+                    .unwrap_or_else(|| lo + rng.random_range(0..SUBSPACE))
+                } else {
+                    // Unseen states pick uniformly at random (SPEC 6).
+                    choose_in_row(
+                        table,
+                        row,
+                        learning,
+                        false,
+                        beta(kind),
+                        learn.pessimism(),
+                        None,
+                        at,
+                        &mut rng.0,
+                        &mut scratch,
+                        &mut learner.history,
+                    )
+                    .unwrap_or_else(|| rng.random_range(0..ALL_ACTIONS))
+                };
                 (Level::from_index(u / SUBSPACE), u % SUBSPACE)
             }
             TeamKind::Scripted => (Level::KickToGoal, action_index(2, 4)),
