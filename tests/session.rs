@@ -856,6 +856,19 @@ fn rule_levels_keep_pure_q_inside_the_level_the_rule_gives() {
         (d, kick_offs, s.clock().trials)
     };
     let aspl = frozen(TeamKind::Aspl, false);
+    // Untrained, with the neutral fallback: the same game as the untrained ASPL team; with
+    // the uniform one, another.
+    let untrained = |neutral: bool| {
+        let mut c = common::config(3, TeamKind::Q, TeamKind::Scripted, 400, 5);
+        c.learning.rule_levels = true;
+        c.learning.rule_levels_neutral = neutral;
+        let mut s = Session::new(c, PerTeam::default(), Learning::frozen()).unwrap();
+        let (decisions, kick_offs) = blue_decisions(&mut s, 400);
+        let d: Vec<_> = decisions.iter().map(|d| (d.level, d.action)).collect();
+        (d, kick_offs, s.clock().trials)
+    };
+    assert_eq!(untrained(true), aspl);
+    assert_ne!(untrained(false).0, aspl.0);
     let levels: std::collections::BTreeSet<_> = aspl.0.iter().map(|d| d.0).collect();
     assert!(levels.len() >= 3, "levels played: {levels:?}");
     assert!(aspl.1 >= 1, "no goal in 400 cycles");

@@ -169,6 +169,12 @@ pub struct LearnConfig {
     /// worth from what its way of learning is (ABLATIONS round 44). ASPL teams ignore it.
     #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
     pub rule_levels: bool,
+    /// With `rule_levels`: where the level's actions are all untried, greedy play takes the
+    /// level's neutral parameters (`neutral_actions`, as an ASPL robot does) instead of a
+    /// uniform draw, so the untrained team plays exactly an untrained ASPL team's game.
+    /// Learning still draws by Boltzmann over the level's 25. ABLATIONS round 44.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub rule_levels_neutral: bool,
 }
 
 /// `learning.row_baseline`: each row learns a baseline b, the running average of every
@@ -234,6 +240,7 @@ impl Default for LearnConfig {
             progress_levels: Vec::new(),
             progress_window: 0,
             rule_levels: false,
+            rule_levels_neutral: false,
         }
     }
 }

@@ -292,7 +292,8 @@ fn choose_actions(
                 };
                 let u = if learn.rule_levels {
                     // ε's level, and only its 25 actions (`learning.rule_levels`); untried,
-                    // one of them at random.
+                    // one of them at random, or with `rule_levels_neutral` the level's
+                    // neutral parameters.
                     let lo = level.0.index() * SUBSPACE;
                     choose_in_level(
                         table,
@@ -306,7 +307,13 @@ fn choose_actions(
                         &mut scratch,
                         &mut learner.history,
                     )
-                    .unwrap_or_else(|| lo + rng.random_range(0..SUBSPACE))
+                    .unwrap_or_else(|| {
+                        if learn.rule_levels_neutral {
+                            lo + learn.neutral_by_level()[level.0.index()]
+                        } else {
+                            lo + rng.random_range(0..SUBSPACE)
+                        }
+                    })
                 } else {
                     // Unseen states pick uniformly at random (SPEC 6).
                     choose_in_row(
