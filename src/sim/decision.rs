@@ -77,10 +77,11 @@ fn choose_in_row(
     Some(u)
 }
 
-/// A pure-Q robot's action under `learning.rule_levels`: [`choose_in_row`] over the 25
-/// actions of `level` in the 200 of `row` (a Boltzmann draw while it learns, recorded with
-/// v the level's max; otherwise the greedy choice among the level's tried actions, `None`
-/// when it has none), as an index into all 200.
+/// A pure-Q robot's action under `learning.rule_levels`, as an index into all 200: the 25
+/// actions of `level` in the 200 of `row`, a Boltzmann draw while it learns (recorded with v
+/// the level's max), otherwise the greedy choice among the level's tried actions. Where it
+/// has none, greedy play takes `untried` (an index into the level's 25: its neutral, with
+/// `rule_levels_neutral`), or without one a uniform draw among them.
 fn choose_in_level(
     table: &QTable,
     row: usize,
@@ -88,16 +89,20 @@ fn choose_in_level(
     learning: bool,
     beta: f32,
     pessimism: Pessimism,
+    untried: Option<usize>,
     at: DecisionAt,
     rng: &mut ChaCha8Rng,
     scratch: &mut Scratch,
     history: &mut History,
-) -> Option<usize> {
+) -> usize {
     let lo = level.index() * SUBSPACE;
     let block = lo..lo + SUBSPACE;
     let q = &table.row(row)[block.clone()];
     if !learning {
-        return greedy_tried(q, &table.counts(row)[block], None, pessimism).map(|a| lo + a);
+        let a = greedy_tried(q, &table.counts(row)[block], None, pessimism)
+            .or(untried)
+            .unwrap_or_else(|| rng.random_range(0..SUBSPACE));
+        return lo + a;
     }
     let u = lo + boltzmann_sample(q, beta, rng.random::<f32>(), &mut scratch.weights);
     // With row baselines the row holds advantages: v is b + the level's max A.
@@ -106,7 +111,7 @@ fn choose_in_level(
         v,
         ..at.entry(table, row, u)
     });
-    Some(u)
+    u
 }
 
 /// What a history entry records of the moment of a decision besides its row and action.
@@ -291,10 +296,10 @@ fn choose_actions(
                     cycle: state.cycle,
                 };
                 let u = if learn.rule_levels {
-                    // ε's level, and only its 25 actions (`learning.rule_levels`); untried,
-                    // one of them at random, or with `rule_levels_neutral` the level's
-                    // neutral parameters.
-                    let lo = level.0.index() * SUBSPACE;
+                    // ε's level, and only its 25 actions (`learning.rule_levels`).
+                    let untried = learn
+                        .rule_levels_neutral
+                        .then(|| learn.neutral_by_level()[level.0.index()]);
                     choose_in_level(
                         table,
                         row,
@@ -302,18 +307,12 @@ fn choose_actions(
                         learning,
                         beta(kind),
                         learn.pessimism(),
+                        untried,
                         at,
                         &mut rng.0,
                         &mut scratch,
                         &mut learner.history,
                     )
-                    .unwrap_or_else(|| {
-                        if learn.rule_levels_neutral {
-                            lo + learn.neutral_by_level()[level.0.index()]
-                        } else {
-                            lo + rng.random_range(0..SUBSPACE)
-                        }
-                    })
                 } else {
                     // Unseen states pick uniformly at random (SPEC 6).
                     choose_in_row(
