@@ -337,7 +337,7 @@ const FIELDS: &[(&str, Setter)] = fields![
     rule.thresholds.shoot_zone: f32,
     rule.thresholds.press_rp_q: f32, rule.thresholds.avoid_rp_q: f32,
     rule.thresholds.defensive_zone: f32, rule.thresholds.pass_margin: f32,
-    rule.home_follows_ball: f32, rule.keeper_from: usize,
+    rule.home_follows_ball: f32, rule.lane_least_scale: f32, rule.keeper_from: usize,
     state.ball_bearing_sectors: u32, state.opponent_bearing_sectors: u32,
     state.pitch_bands: u32,
     learning.alpha: f32, learning.gamma: f32, learning.lambda: f32, learning.h_max: usize,

@@ -714,6 +714,36 @@ fn search_goes_to_the_home_the_robot_perceives() {
             );
         }
     }
+    // With `rule.lane_homes` every field player stands on its lane spot: the formation turned
+    // about its own goal centre towards the ball and, for Blue, whose half the ball is in,
+    // drawn in towards the goal (`docs/ABLATIONS.md` round 45). Off, none moved (above).
+    let ball = Vec2::new(-0.45, 0.55);
+    let pitch = common::config(5, TeamKind::Human, TeamKind::Human, 400, 5).pitch();
+    for (id, from, to) in play(ball, &|r| {
+        r.keeper_from = 6;
+        r.lane_homes = true;
+    }) {
+        let own_goal = pitch.own_goal(id.team);
+        let want = aspl_soccer::sim::lane_spot(&pitch, own_goal, from, ball, 0.3);
+        assert!(
+            to.distance(want) < 0.04,
+            "{id:?} at {to}, its lane spot {want} (from {from})"
+        );
+        if id.team == Team::Blue {
+            assert!(want.distance(from) > 0.1, "{id:?}: {from} -> {want}");
+            assert!(want.distance(own_goal) < ball.distance(own_goal));
+        }
+    }
+    // Written only when set, and read back.
+    let mut c = common::config(5, TeamKind::Aspl, TeamKind::Q, 400, 5);
+    assert!(!c.to_ron().contains("lane_homes") && !c.to_ron().contains("lane_least"));
+    c.rule.lane_homes = true;
+    c.rule.lane_least_scale = 0.7;
+    let back = aspl_soccer::logic::config::SimConfig::from_ron(&c.to_ron()).unwrap();
+    assert!(back.rule.lane_homes && back.rule.lane_least_scale == 0.7);
+    c.rule.lane_least_scale = 0.0;
+    let err = c.validate().unwrap_err().to_string();
+    assert!(err.contains("rule.lane_least_scale"), "{err}");
     // The keeper leaves its kick-off spot in the goal mouth for the ball's side (the guard
     // spot is 0.073 m out of line with a ball at (0, 0.85)), or stays on it.
     for in_goal in [false, true] {

@@ -265,8 +265,29 @@ pub struct RuleConfig {
     /// Always written, so a file names what it played: a file without it is from a build
     /// that played the keeper in goal, which is what it reads as.
     pub keeper_in_goal: bool,
+    /// Field players' homes guard the lane from the own goal to the ball (false, the default:
+    /// the formation's kick-off spots). On, the formation turns about the own goal centre
+    /// to face the ball (by at most 60°) and draws towards that goal as the ball comes into
+    /// the own half (scaled by the ball's distance from the goal centre over half the pitch
+    /// length, at least [`Self::lane_least_scale`]): the robots that Search stand, each on its own spot, between
+    /// the ball and the goal, and none of them goes for the ball, so teammates' actions still
+    /// do not overlap. A reading of Search-Ball/Goal's home, which the paper leaves open
+    /// (`docs/ABLATIONS.md` round 45). The keeper keeps [`Self::keeper_in_goal`]'s home.
+    #[serde(skip_serializing_if = "crate::logic::config::is_zero")]
+    pub lane_homes: bool,
+    /// With [`Self::lane_homes`], the least factor the formation is drawn in by, in (0, 1]
+    /// (1: it only turns). Default 0.3.
+    #[serde(skip_serializing_if = "is_default_lane_scale")]
+    pub lane_least_scale: f32,
     /// Ordered rules; the first match wins.
     pub rules: Vec<Rule>,
+}
+
+/// [`RuleConfig::lane_least_scale`]'s default.
+pub const DEFAULT_LANE_LEAST_SCALE: f32 = 0.3;
+
+fn is_default_lane_scale(s: &f32) -> bool {
+    *s == DEFAULT_LANE_LEAST_SCALE
 }
 
 impl RuleConfig {
@@ -298,6 +319,8 @@ impl Default for RuleConfig {
             keeper_from: 4,
             home_follows_ball: 0.0,
             keeper_in_goal: true,
+            lane_homes: false,
+            lane_least_scale: DEFAULT_LANE_LEAST_SCALE,
             rules: vec![
                 rule(&[IsKeeper, HasBall], Level::KickAway),
                 rule(

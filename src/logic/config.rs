@@ -706,6 +706,14 @@ impl SimConfig {
             false,
             false,
         )?;
+        check(
+            "rule.lane_least_scale",
+            self.rule.lane_least_scale,
+            0.0,
+            1.0,
+            true,
+            false,
+        )?;
         let s = &self.state;
         for (name, edges) in [
             ("state.ball_distance_edges_m", &s.ball_distance_edges_m),

@@ -49,7 +49,7 @@ pub use fingerprint::{
     Checkpoint, DEFAULT_FINGERPRINT_CYCLES, DEFAULT_FINGERPRINT_GAMES, Fingerprint, FingerprintPlan,
 };
 pub use referee::learns_in_game;
-pub use sensing::{pose, potentials_at};
+pub use sensing::{lane_spot, pose, potentials_at};
 pub use session::*;
 pub use world::*;
 

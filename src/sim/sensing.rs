@@ -34,6 +34,28 @@ fn guard_spot(pitch: &Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
     own_goal + dir * (0.3 * pitch.goal_width_m)
 }
 
+/// A field player's home with `rule.lane_homes`: `home` turned about the own goal centre by
+/// the angle between the pitch's axis and the line from that centre to the ball (at most
+/// 60° either way), and drawn towards the centre by the ball's distance from it over half
+/// the pitch length (a factor from `least_scale` to 1), so the formation faces the ball and stands
+/// between it and the goal. Turning and scaling keep the team's spots apart. No angle is
+/// computed: the turn is the ball direction's unit vector, so the spot is exact arithmetic.
+pub fn lane_spot(pitch: &Pitch, own_goal: Vec2, home: Vec2, ball: Vec2, least_scale: f32) -> Vec2 {
+    const MIN_COS: f32 = 0.5;
+    let out = Vec2::new(-own_goal.x.signum(), 0.0);
+    let to_ball = ball - own_goal;
+    let dir = to_ball.normalize_or(out);
+    // (cos, sin) of the turn from `out` to `dir`.
+    let mut turn = Vec2::new(dir.dot(out), out.perp_dot(dir));
+    if turn.x < MIN_COS {
+        turn = Vec2::new(MIN_COS, turn.y.signum() * (1.0 - MIN_COS * MIN_COS).sqrt());
+    }
+    let scale = (to_ball.length() / pitch.half_length()).clamp(least_scale, 1.0);
+    let spot = own_goal + turn.rotate(home - own_goal) * scale;
+    let (lx, ly) = (pitch.half_length() - 0.1, pitch.half_width() - 0.1);
+    Vec2::new(spot.x.clamp(-lx, lx), spot.y.clamp(-ly, ly))
+}
+
 fn update_perception(
     config: Res<MatchConfig>,
     pitch: Res<MatchPitch>,
@@ -88,12 +110,19 @@ pub(super) fn perceive(
         } else {
             guard_spot(pitch, view.own_goal, ball)
         }
-    } else if rule.home_follows_ball != 0.0 {
-        let limit = pitch.half_length() - 0.1;
-        let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);
-        Vec2::new(x, robot.home.y)
     } else {
-        robot.home
+        let home = if rule.home_follows_ball != 0.0 {
+            let limit = pitch.half_length() - 0.1;
+            let x = (robot.home.x + rule.home_follows_ball * ball.x).clamp(-limit, limit);
+            Vec2::new(x, robot.home.y)
+        } else {
+            robot.home
+        };
+        if rule.lane_homes {
+            lane_spot(pitch, view.own_goal, home, ball, rule.lane_least_scale)
+        } else {
+            home
+        }
     };
     view.opponents.clear();
     view.teammates.clear();
@@ -136,4 +165,79 @@ pub fn potentials_at(
             crate::logic::field::potentials(&view, &config.potentials)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::logic::pitch::{PitchSize, ROBOT_SIZE_M, Team, formation};
+
+    /// `rule.lane_homes`: the formation turns to face the ball (at most 60°) and draws in
+    /// towards the own goal as the ball comes into the own half, spots apart and on the pitch.
+    #[test]
+    fn lane_spots_face_the_ball_and_stand_between_it_and_the_goal() {
+        for size in [3, 5, 11] {
+            let pitch = Pitch::from_size(PitchSize::Auto, size);
+            let (hl, hw) = (pitch.half_length(), pitch.half_width());
+            for team in Team::BOTH {
+                let goal = pitch.own_goal(team);
+                let out = Vec2::new(-goal.x.signum(), 0.0);
+                let homes = formation(&pitch, team, size, false);
+                // A ball straight out from the goal at or past the halfway line: no change.
+                for x in [0.0, 0.5] {
+                    let ball = Vec2::new(out.x * x * hl, 0.0);
+                    for &h in &homes {
+                        assert!(lane_spot(&pitch, goal, h, ball, 0.3).distance(h) < 1e-5);
+                    }
+                }
+                for (bx, by) in [(-0.6, 0.4), (-0.3, -0.7), (-0.9, 0.1), (0.2, 0.8)] {
+                    // (bx, by): the ball in the team's attack frame, fractions of the half
+                    // length and width.
+                    let ball = Vec2::new(out.x * bx * hl, by * hw);
+                    let to_ball = ball - goal;
+                    let scale = (to_ball.length() / hl).clamp(0.3, 1.0);
+                    let spots: Vec<Vec2> = homes
+                        .iter()
+                        .map(|&h| lane_spot(&pitch, goal, h, ball, 0.3))
+                        .collect();
+                    for (i, (&s, &h)) in spots.iter().zip(&homes).enumerate() {
+                        assert!(s.x.abs() <= hl - 0.1 + 1e-6 && s.y.abs() <= hw - 0.1 + 1e-6);
+                        // Unclamped, a turn and a scale about the goal centre.
+                        let clamped = (s.x.abs() - (hl - 0.1)).abs() < 1e-5
+                            || (s.y.abs() - (hw - 0.1)).abs() < 1e-5;
+                        if !clamped {
+                            let want = (h - goal).length() * scale;
+                            assert!(((s - goal).length() - want).abs() < 1e-4, "{size} {s}");
+                        }
+                        for &t in &spots[..i] {
+                            assert!(s.distance(t) > 0.25 * ROBOT_SIZE_M, "{size} {s} {t}");
+                        }
+                    }
+                    // A home on the pitch's axis lands on the line from the goal to the ball
+                    // when that line is within 60° of the axis, and nearer the goal than the
+                    // ball is in the own half.
+                    let dir = to_ball.normalize();
+                    let axis = Vec2::new(goal.x + out.x * 0.25 * hl, 0.0);
+                    let s = lane_spot(&pitch, goal, axis, ball, 0.3);
+                    if s.x.abs() >= hl - 0.1 - 1e-5 {
+                        // Kept 0.1 m off the goal line instead (the small pitch, a near ball).
+                        assert!(s.x.abs() < hl);
+                    } else if dir.dot(out) >= 0.5 {
+                        assert!((s - goal).perp_dot(dir).abs() < 1e-4, "{size} {ball} {s}");
+                        if bx < 0.0 {
+                            assert!((s - goal).length() < to_ball.length());
+                        }
+                    } else {
+                        // Turned by the 60° limit, towards the ball's side.
+                        let turned = (s - goal).normalize();
+                        assert!((turned.dot(out) - 0.5).abs() < 1e-4, "{turned}");
+                        assert_eq!(turned.y.signum(), ball.y.signum());
+                    }
+                    // A least scale of 1 turns the formation and draws nothing in.
+                    let turned = lane_spot(&pitch, goal, axis, ball, 1.0);
+                    assert!(((turned - goal).length() - 0.25 * hl).abs() < 1e-4);
+                }
+            }
+        }
+    }
 }

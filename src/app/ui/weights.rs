@@ -1,4 +1,5 @@
-//! The Weights section: the four potential coefficients and the rule ε's thresholds.
+//! The Weights section: the four potential coefficients, the rule ε's thresholds and the
+//! homes Search drives to.
 
 use super::*;
 
@@ -88,6 +89,22 @@ pub(super) fn weights_section(ui: &mut egui::Ui, front: &mut Front) {
         "pass margin",
         t0.pass_margin,
     );
+    let r = &mut front.draft.rule;
+    ui.checkbox(&mut r.lane_homes, "Search homes guard the lane to the ball")
+        .on_hover_text(
+            "rule.lane_homes: the field players' formation turns about the own goal centre \
+             to face the ball and draws in towards the goal as the ball comes into the own \
+             half (docs/ABLATIONS.md round 45); off: the kick-off spots",
+        );
+    if r.lane_homes {
+        slider(
+            ui,
+            &mut r.lane_least_scale,
+            0.05..=1.0,
+            "least draw-in (1: turn only)",
+            crate::logic::aspl::DEFAULT_LANE_LEAST_SCALE,
+        );
+    }
     ui.horizontal(|ui| {
         if ui.button("Reset weights").clicked() {
             front.apply(UiAction::ResetWeights);
