@@ -724,7 +724,8 @@ fn search_goes_to_the_home_the_robot_perceives() {
         r.lane_homes = true;
     }) {
         let own_goal = pitch.own_goal(id.team);
-        let want = aspl_soccer::sim::lane_spot(&pitch, own_goal, from, ball, 0.3);
+        let least = aspl_soccer::logic::aspl::DEFAULT_LANE_LEAST_SCALE;
+        let want = aspl_soccer::sim::lane_spot(&pitch, own_goal, from, ball, least);
         assert!(
             to.distance(want) < 0.04,
             "{id:?} at {to}, its lane spot {want} (from {from})"

@@ -22,35 +22,43 @@ pub fn pose(t: &Transform) -> (Vec2, f32) {
     (t.translation.truncate(), 2.0 * ops::atan2(q.z, q.w))
 }
 
-/// The keeper's spot: on the line from its goal centre towards the ball, 30 % of the goal
-/// width out, so it stands between the ball and the goal.
-fn guard_spot(pitch: &Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
+/// The unit vector along the pitch's axis from the own goal centre `own_goal` into the pitch,
+/// and the direction from that centre to `ball`, kept within the cone of half-angle
+/// `acos(min_cos)` about it: a ball level with or behind the goal line gives the cone's edge on
+/// the ball's side. The one reading of "towards the ball" for the keeper's guard spot and the
+/// lane homes.
+fn towards_ball(own_goal: Vec2, ball: Vec2, min_cos: f32) -> (Vec2, Vec2) {
     let out = Vec2::new(-own_goal.x.signum(), 0.0);
-    let mut dir = (ball - own_goal).normalize_or(out);
-    // A ball level with or behind the goal line: stay in front of the goal.
-    if dir.dot(out) < 0.3 {
-        dir = Vec2::new(out.x * 0.3, dir.y.signum() * (1.0f32 - 0.09).sqrt());
+    let dir = (ball - own_goal).normalize_or(out);
+    if dir.dot(out) < min_cos {
+        let edge = Vec2::new(
+            out.x * min_cos,
+            dir.y.signum() * (1.0 - min_cos * min_cos).sqrt(),
+        );
+        return (out, edge);
     }
+    (out, dir)
+}
+
+/// The keeper's spot: on the line from its goal centre towards the ball, 30 % of the goal
+/// width out, so it stands between the ball and the goal (in front of the goal when the ball
+/// is level with or behind the goal line).
+fn guard_spot(pitch: &Pitch, own_goal: Vec2, ball: Vec2) -> Vec2 {
+    let (_, dir) = towards_ball(own_goal, ball, 0.3);
     own_goal + dir * (0.3 * pitch.goal_width_m)
 }
 
 /// A field player's home with `rule.lane_homes`: `home` turned about the own goal centre by
 /// the angle between the pitch's axis and the line from that centre to the ball (at most
 /// 60° either way), and drawn towards the centre by the ball's distance from it over half
-/// the pitch length (a factor from `least_scale` to 1), so the formation faces the ball and stands
-/// between it and the goal. Turning and scaling keep the team's spots apart. No angle is
-/// computed: the turn is the ball direction's unit vector, so the spot is exact arithmetic.
+/// the pitch length (a factor from `least_scale` to 1), so the formation faces the ball and
+/// stands between it and the goal. Turning and scaling keep the team's spots apart. No angle
+/// is computed: the turn is the ball direction's unit vector, so the spot is plain arithmetic.
 pub fn lane_spot(pitch: &Pitch, own_goal: Vec2, home: Vec2, ball: Vec2, least_scale: f32) -> Vec2 {
-    const MIN_COS: f32 = 0.5;
-    let out = Vec2::new(-own_goal.x.signum(), 0.0);
-    let to_ball = ball - own_goal;
-    let dir = to_ball.normalize_or(out);
+    let (out, dir) = towards_ball(own_goal, ball, 0.5);
     // (cos, sin) of the turn from `out` to `dir`.
-    let mut turn = Vec2::new(dir.dot(out), out.perp_dot(dir));
-    if turn.x < MIN_COS {
-        turn = Vec2::new(MIN_COS, turn.y.signum() * (1.0 - MIN_COS * MIN_COS).sqrt());
-    }
-    let scale = (to_ball.length() / pitch.half_length()).clamp(least_scale, 1.0);
+    let turn = Vec2::new(dir.dot(out), out.perp_dot(dir));
+    let scale = ((ball - own_goal).length() / pitch.half_length()).clamp(least_scale, 1.0);
     let spot = own_goal + turn.rotate(home - own_goal) * scale;
     let (lx, ly) = (pitch.half_length() - 0.1, pitch.half_width() - 0.1);
     Vec2::new(spot.x.clamp(-lx, lx), spot.y.clamp(-ly, ly))
@@ -170,6 +178,7 @@ pub fn potentials_at(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::logic::aspl::DEFAULT_LANE_LEAST_SCALE as LEAST;
     use crate::logic::pitch::{PitchSize, ROBOT_SIZE_M, Team, formation};
 
     /// `rule.lane_homes`: the formation turns to face the ball (at most 60°) and draws in
@@ -187,7 +196,7 @@ mod tests {
                 for x in [0.0, 0.5] {
                     let ball = Vec2::new(out.x * x * hl, 0.0);
                     for &h in &homes {
-                        assert!(lane_spot(&pitch, goal, h, ball, 0.3).distance(h) < 1e-5);
+                        assert!(lane_spot(&pitch, goal, h, ball, LEAST).distance(h) < 1e-5);
                     }
                 }
                 for (bx, by) in [(-0.6, 0.4), (-0.3, -0.7), (-0.9, 0.1), (0.2, 0.8)] {
@@ -195,10 +204,10 @@ mod tests {
                     // length and width.
                     let ball = Vec2::new(out.x * bx * hl, by * hw);
                     let to_ball = ball - goal;
-                    let scale = (to_ball.length() / hl).clamp(0.3, 1.0);
+                    let scale = (to_ball.length() / hl).clamp(LEAST, 1.0);
                     let spots: Vec<Vec2> = homes
                         .iter()
-                        .map(|&h| lane_spot(&pitch, goal, h, ball, 0.3))
+                        .map(|&h| lane_spot(&pitch, goal, h, ball, LEAST))
                         .collect();
                     for (i, (&s, &h)) in spots.iter().zip(&homes).enumerate() {
                         assert!(s.x.abs() <= hl - 0.1 + 1e-6 && s.y.abs() <= hw - 0.1 + 1e-6);
@@ -218,7 +227,7 @@ mod tests {
                     // ball is in the own half.
                     let dir = to_ball.normalize();
                     let axis = Vec2::new(goal.x + out.x * 0.25 * hl, 0.0);
-                    let s = lane_spot(&pitch, goal, axis, ball, 0.3);
+                    let s = lane_spot(&pitch, goal, axis, ball, LEAST);
                     if s.x.abs() >= hl - 0.1 - 1e-5 {
                         // Kept 0.1 m off the goal line instead (the small pitch, a near ball).
                         assert!(s.x.abs() < hl);
